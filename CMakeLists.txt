@@ -1,0 +1,114 @@
+# gap8sim: a cycle-approximate simulator of the GreenWaves GAP8 SoC.
+#
+# Builds the simulator library (gap8sim::gap8sim, with installed headers and a CMake package), the
+# gap8sim command-line tool, the unit and program tests, the benchmark, and - with the GAP8 cross
+# toolchain - the GAP8 programs under workloads/.
+cmake_minimum_required(VERSION 3.25)
+project(gap8sim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(GAP8SIM_WERROR "Treat warnings as errors (CI)" OFF)
+option(GAP8SIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GAP8SIM_BUILD_TESTS "Build the tests" ON)
+option(GAP8SIM_BUILD_WORKLOADS "Build the GAP8 programs in workloads/ (needs the cross toolchain)" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBELF REQUIRED IMPORTED_TARGET libelf)
+
+# Warnings and sanitizers for everything built for the host.
+add_library(gap8sim_warnings INTERFACE)
+target_compile_options(gap8sim_warnings INTERFACE -Wall -Wextra $<$<BOOL:${GAP8SIM_WERROR}>:-Werror>)
+if(GAP8SIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(sim/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/version.hpp @ONLY)
+
+# The simulator library. Each folder is one part of the chip: isa/ the instruction set, memory/ the
+# memory system, sim/core the RI5CY core, sim/soc the SoC around it.
+add_library(libgap8sim STATIC
+  isa/decoder.cpp
+  isa/formats.cpp
+  isa/hart.cpp
+  isa/rv32i.cpp
+  isa/rv32m.cpp
+  isa/rvc.cpp
+  isa/xpulpv2.cpp
+  memory/address_space.cpp
+  sim/core/core.cpp
+  sim/core/timing.cpp
+  sim/elf_loader.cpp
+  sim/symbols.cpp
+  sim/trace.cpp
+  sim/soc/apb_soc_ctrl.cpp
+  sim/soc/gap8_soc.cpp
+  sim/soc/stdout_device.cpp
+)
+add_library(gap8sim::gap8sim ALIAS libgap8sim)
+set_target_properties(libgap8sim PROPERTIES OUTPUT_NAME gap8sim EXPORT_NAME gap8sim POSITION_INDEPENDENT_CODE ON)
+target_include_directories(libgap8sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gap8sim>)
+target_link_libraries(libgap8sim PUBLIC fmt::fmt PRIVATE PkgConfig::LIBELF $<BUILD_INTERFACE:gap8sim_warnings>)
+
+add_executable(gap8sim tools/gap8sim/main.cpp)
+target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_options gap8sim_warnings)
+
+# Installation: the library, its headers and a CMake package (find_package(gap8sim)).
+install(TARGETS libgap8sim EXPORT gap8simTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gap8sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir isa memory sim sim/core sim/soc)
+  file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/${dir})
+endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/sim)
+install(EXPORT gap8simTargets NAMESPACE gap8sim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gap8sim)
+configure_package_config_file(cmake/gap8simConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gap8simConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gap8sim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gap8simConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gap8simConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gap8simConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gap8sim)
+
+# GAP8 programs, built with the cross toolchain as a separate CMake project.
+set(GAP8SIM_WORKLOADS_DIR ${CMAKE_CURRENT_BINARY_DIR}/workloads)
+set(GAP8SIM_HAVE_WORKLOADS OFF)
+if(GAP8SIM_BUILD_WORKLOADS)
+  find_program(GAP8_CROSS_GCC riscv64-unknown-elf-gcc)
+  if(GAP8_CROSS_GCC)
+    include(ExternalProject)
+    ExternalProject_Add(workloads
+      SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/workloads
+      BINARY_DIR ${GAP8SIM_WORKLOADS_DIR}
+      CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/workloads/cmake/riscv-gap8.cmake
+                 -DCMAKE_BUILD_TYPE=Release
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON
+      USES_TERMINAL_BUILD ON)
+    set(GAP8SIM_HAVE_WORKLOADS ON)
+  else()
+    message(WARNING "riscv64-unknown-elf-gcc not found: the GAP8 programs in workloads/ and the tests "
+                    "that run them are skipped. Install the cross toolchain with tools/setup.sh "
+                    "(Debian packages gcc-riscv64-unknown-elf and picolibc-riscv64-unknown-elf).")
+  endif()
+endif()
+
+add_subdirectory(tools/bench)
+if(GAP8SIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

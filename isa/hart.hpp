@@ -1,0 +1,112 @@
+// The architectural state of one RI5CY hart as instruction semantics see it.
+//
+// Semantics functions (isa/*.cpp) read and write only this: registers, pc/npc, the CSRs, the
+// hardware-loop registers and the data port. The core model (sim/core) owns a Hart, runs the loop,
+// and adds timing. Loads and stores record their address and size so that the timing (misaligned
+// penalty) and the trace can see them without the semantics knowing about either.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "memory/address_space.hpp"
+
+namespace gap8::isa {
+
+/// Machine cause codes (RISC-V privileged spec).
+namespace cause {
+inline constexpr uint32_t kIllegalInstruction = 2;
+inline constexpr uint32_t kBreakpoint = 3;
+inline constexpr uint32_t kEcallM = 11;
+}  // namespace cause
+
+/// Where RI5CY (GAP8 generation, RTL18) sends exceptions: the vector table base is mtvec with its low
+/// 8 bits ignored, reset at +0x80, illegal instruction at +0x84, ecall at +0x88 (gap8/FACTS.md C,
+/// "Reset and vector layout"; the ecall offset is RTL18 riscv_defines EXC_OFF_ECALL).
+namespace vector {
+inline constexpr uint32_t kReset = 0x80;
+inline constexpr uint32_t kIllegal = 0x84;
+inline constexpr uint32_t kEcall = 0x88;
+}  // namespace vector
+
+struct HwLoop {
+  uint32_t start = 0;
+  uint32_t end = 0;  ///< address of the last instruction of the body (inclusive)
+  uint32_t count = 0;
+};
+
+/// Raised by csr_read/csr_write for a CSR the hart does not have; the core turns it into an illegal
+/// instruction.
+struct IllegalCsr {
+  uint32_t csr;
+};
+
+/// CSRs beyond the machine set (performance counters, cluster-specific ones) are answered by the
+/// core that owns the hart.
+class CsrExtension {
+ public:
+  virtual ~CsrExtension() = default;
+  /// Returns true and sets value if the CSR exists.
+  virtual bool csr_read(uint32_t csr, uint32_t& value) = 0;
+  virtual bool csr_write(uint32_t csr, uint32_t value) = 0;
+};
+
+class Hart {
+ public:
+  uint32_t x[32] = {};
+  uint32_t pc = 0;
+  uint32_t npc = 0;  ///< next pc; semantics write it for control flow
+
+  // Machine-mode CSRs a bare-metal runtime needs.
+  uint32_t mstatus = 0;
+  uint32_t mtvec = 0;
+  uint32_t mepc = 0;
+  uint32_t mcause = 0;
+  uint32_t mtval = 0;
+  uint32_t mscratch = 0;
+  uint32_t mie = 0;
+  uint32_t hartid = 0;  ///< mhartid: {cluster id at bits 10:5, core id at 3:0}
+
+  /// mcycle/minstret: kept by the core's timing loop, visible through the CSRs.
+  uint64_t cycle = 0;
+  uint64_t instret = 0;
+
+  HwLoop hwloop[2];
+  bool hwloop_armed = false;  ///< a loop with count > 0 exists: the core checks loop ends
+
+  memory::AddressSpace* mem = nullptr;
+  CsrExtension* csr_ext = nullptr;
+
+  bool taken = false;     ///< outcome of the last conditional branch (set by branch semantics)
+  uint32_t mem_addr = 0;  ///< address of the last data access
+  uint8_t mem_size = 0;   ///< its size in bytes (0: none yet)
+
+  /// Illegal instructions: false (default) stops the run with an error naming PC, word and core;
+  /// true takes the trap to mtvec+0x84 as the silicon does.
+  bool illegal_traps = false;
+  /// Set by ebreak: the core halts (RI5CY enters debug mode) and the owner decides what follows.
+  bool halted = false;
+
+  template <typename T>
+  T load(uint32_t addr) {
+    mem_addr = addr;
+    mem_size = sizeof(T);
+    return mem->load<T>(addr);
+  }
+  template <typename T>
+  void store(uint32_t addr, T value) {
+    mem_addr = addr;
+    mem_size = sizeof(T);
+    mem->store<T>(addr, value);
+  }
+
+  uint32_t csr_read(uint32_t csr);
+  void csr_write(uint32_t csr, uint32_t value);
+
+  /// Takes an exception: mepc = pc, mcause, mtval, mstatus.MPIE/MIE, npc = vector.
+  void take_exception(uint32_t cause_code, uint32_t vector_offset, uint32_t tval);
+  /// Returns from a trap (mret).
+  void mret();
+};
+
+}  // namespace gap8::isa

@@ -1,0 +1,101 @@
+// What an instruction is, once: the table row (InsnDef) and the predecoded form (DecodedInsn).
+//
+// isa/ knows encodings, operands, semantics and assembly text, and nothing of cycles or ports. Every
+// instruction is one InsnDef row: mnemonic, match/mask, operand format, tags and the semantics
+// function. The decoder, the disassembler and the overlap test are all built from those rows. Timing
+// attaches to the tags elsewhere (sim/core/timing.hpp).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace gap8::isa {
+
+class Hart;
+struct DecodedInsn;
+
+/// Semantics of one instruction. Reads operands from d, updates h; control flow writes h.npc.
+using ExecFn = void (*)(Hart& h, const DecodedInsn& d);
+
+/// Properties the timing model, the statistics and the tests key on. A bit set, so one row can be
+/// "load | post-increment".
+namespace tag {
+enum : uint32_t {
+  kLoad = 1u << 0,
+  kStore = 1u << 1,
+  kBranch = 1u << 2,     ///< conditional branch (B-type, p.beqimm/p.bneimm)
+  kJal = 1u << 3,        ///< direct jump
+  kJalr = 1u << 4,       ///< register jump
+  kMul = 1u << 5,        ///< 32x32 -> low 32
+  kMulH = 1u << 6,       ///< mulh/mulhsu/mulhu (multi-cycle)
+  kDiv = 1u << 7,        ///< div/divu/rem/remu (serial divider)
+  kCsr = 1u << 8,
+  kEcall = 1u << 9,
+  kEbreak = 1u << 10,
+  kMret = 1u << 11,
+  kWfi = 1u << 12,
+  kFence = 1u << 13,
+  kReadsRd = 1u << 14,   ///< rD is also a source (accumulators, insert, pack...)
+  kPostInc = 1u << 15,   ///< writes rs1 back (post-increment)
+  kHwLoop = 1u << 16,    ///< hardware-loop setup
+  kMac = 1u << 17,       ///< single-cycle multiply-accumulate or dot product (counted as MACs)
+  kSimd = 1u << 18,
+  kElw = 1u << 19,       ///< event-unit load (p.elw)
+  kAlias = 1u << 20,     ///< same word as a base instruction under a p. name (never decoded as it)
+  kSubset = 1u << 21,    ///< intentionally a special case of a more general row (decoded first)
+  kNoRd = 1u << 22,      ///< the rd field is not a destination
+};
+}  // namespace tag
+
+/// Operand layout: which bit fields are registers and how the immediates are built. Decoding the
+/// operands happens once per PC (operands()), so this switch is not on the hot path.
+enum class Format : uint8_t {
+  kR,        // rd, rs1, rs2
+  kR1,       // rd, rs1 (rs2 field fixed)
+  kI,        // rd, rs1, imm12
+  kIShift,   // rd, rs1, shamt (imm = bits 24:20)
+  kLoad,     // rd, imm12(rs1)
+  kStore,    // rs2, imm12(rs1)       S-type immediate
+  kBranch,   // rs1, rs2, B-type offset
+  kU,        // rd, imm20 (imm = value << 12)
+  kJal,      // rd, J-type offset
+  kJalr,     // rd, imm12(rs1)
+  kCsr,      // rd, csr (imm), rs1
+  kCsrI,     // rd, csr (imm), uimm5 (imm2)
+  kNone,     // no operands (ecall, ebreak, mret, wfi)
+  kFence,    // pred, succ (imm2 = bits 27:20)
+  kFirstExtension  // extension formats follow (isa/xpulpv2*)
+};
+
+struct InsnDef {
+  const char* mnemonic;
+  uint32_t match;
+  uint32_t mask;
+  Format format;
+  uint32_t tags;
+  ExecFn exec;
+};
+
+/// One instruction as the core executes it: operands extracted once, the row it came from, and two
+/// bytes the core's timing fills in when it caches the decoding.
+struct DecodedInsn {
+  ExecFn exec = nullptr;  ///< nullptr: not decoded yet
+  int32_t imm = 0;
+  int32_t imm2 = 0;
+  uint32_t raw = 0;       ///< the fetched bits (16 of them for a compressed instruction)
+  uint32_t reads = 0;     ///< bit mask of the x registers this instruction reads
+  uint32_t writes = 0;    ///< bit mask of the x registers it writes (rd, post-increment rs1)
+  uint8_t rd = 0, rs1 = 0, rs2 = 0, rs3 = 0;
+  uint8_t len = 4;        ///< 2 for a compressed instruction
+  uint8_t timing_class = 0;  ///< owned by the core's timing (sim/core/timing.hpp)
+  uint16_t def = 0;       ///< index of the InsnDef in the decoder's table
+  uint32_t tags = 0;      ///< copy of the row's tags
+};
+
+/// A group of rows tried in order after the groups before it (base first, then extensions).
+struct InsnTable {
+  const char* name;
+  std::span<const InsnDef> rows;
+};
+
+}  // namespace gap8::isa

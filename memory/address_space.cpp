@@ -1,0 +1,149 @@
+// AddressSpace: window table construction and the slow (device, unmapped, straddling) path.
+#include "memory/address_space.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace gap8 {
+
+UnmappedAccess::UnmappedAccess(uint32_t addr, unsigned size, bool write)
+    : GuestFault(fmt::format("{} of {} byte{} at unmapped address 0x{:08x}", write ? "store" : "load",
+                             size, size == 1 ? "" : "s", addr)),
+      addr_(addr),
+      size_(size),
+      write_(write) {}
+
+}  // namespace gap8
+
+namespace gap8::memory {
+
+AddressSpace::AddressSpace(std::string name) : name_(std::move(name)) {
+  unmapped_.name = "unmapped";
+  chunks_.fill(&unmapped_);
+}
+
+namespace {
+bool overlaps(uint32_t a, uint32_t asz, uint32_t b, uint32_t bsz) {
+  uint64_t ae = uint64_t{a} + asz, be = uint64_t{b} + bsz;
+  return a < be && b < ae;
+}
+}  // namespace
+
+void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset,
+                           uint32_t latency, std::string name) {
+  if (uint64_t{offset} + size > ram.size())
+    throw std::logic_error(fmt::format("window {} exceeds RAM {}", name, ram.name()));
+  auto w = std::make_unique<Window>();
+  w->base = base;
+  w->size = size;
+  w->host = ram.data() + offset;
+  w->ram = &ram;
+  w->ram_offset = offset;
+  w->latency = latency;
+  w->name = std::move(name);
+  windows_.push_back(std::move(w));
+  relink();
+}
+
+void AddressSpace::map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency,
+                              std::string name) {
+  auto w = std::make_unique<Window>();
+  w->base = base;
+  w->size = size;
+  w->device = &dev;
+  w->latency = latency;
+  w->name = std::move(name);
+  windows_.push_back(std::move(w));
+  relink();
+}
+
+void AddressSpace::relink() {
+  // Rebuild the chunk table: windows sorted by base, each chunk pointing at the first window that
+  // overlaps it, windows of a chunk chained by `next`.
+  std::vector<Window*> sorted;
+  for (auto& w : windows_) sorted.push_back(w.get());
+  std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->base < b->base; });
+  for (size_t i = 0; i < sorted.size(); ++i)
+    for (size_t j = i + 1; j < sorted.size(); ++j)
+      if (overlaps(sorted[i]->base, sorted[i]->size, sorted[j]->base, sorted[j]->size))
+        throw std::logic_error(fmt::format("windows {} and {} overlap in {}", sorted[i]->name,
+                                           sorted[j]->name, name_));
+  chunks_.fill(&unmapped_);
+  std::array<Window*, kChunks> last{};
+  for (Window* w : sorted) {
+    w->next = nullptr;
+    uint32_t first = w->base >> kChunkBits;
+    uint32_t lastc = static_cast<uint32_t>((uint64_t{w->base} + w->size - 1) >> kChunkBits);
+    for (uint32_t c = first; c <= lastc; ++c) {
+      if (chunks_[c] == &unmapped_) {
+        chunks_[c] = w;
+      } else if (last[c] != nullptr && last[c]->next == nullptr) {
+        last[c]->next = w;
+      }
+      last[c] = w;
+    }
+  }
+}
+
+const Window* AddressSpace::find(uint32_t addr) const {
+  for (const Window* w = chunks_[addr >> kChunkBits]; w != nullptr && w != &unmapped_; w = w->next)
+    if (addr - w->base < w->size) return w;
+  return nullptr;
+}
+
+const Window* AddressSpace::find_ram(uint32_t addr, uint32_t size) const {
+  const Window* w = find(addr);
+  if (w == nullptr || w->host == nullptr) return nullptr;
+  if (uint64_t{addr - w->base} + size > w->size) return nullptr;
+  return w;
+}
+
+uint32_t AddressSpace::access(uint32_t addr, uint32_t value, unsigned size, bool write,
+                              bool count_latency) {
+  const Window* w = find(addr);
+  if (w == nullptr) throw UnmappedAccess(addr, size, write);
+  uint32_t off = addr - w->base;
+  if (uint64_t{off} + size > w->size) {
+    // Straddles the end of its window: split into bytes, each of which must be mapped.
+    uint32_t v = 0;
+    for (unsigned i = 0; i < size; ++i) {
+      if (write)
+        access(addr + i, (value >> (8 * i)) & 0xFF, 1, true, count_latency);
+      else
+        v |= access(addr + i, 0, 1, false, count_latency) << (8 * i);
+    }
+    return v;
+  }
+  if (count_latency) stall_ += w->latency - 1;
+  if (w->host != nullptr) {
+    if (write) {
+      std::memcpy(w->host + off, &value, size);
+      w->ram->note_store(w->ram_offset + off, size);
+      return 0;
+    }
+    uint32_t v = 0;
+    std::memcpy(&v, w->host + off, size);
+    return v;
+  }
+  if (write) {
+    w->device->write(off, value, size, who_);
+    return 0;
+  }
+  return w->device->read(off, size, who_);
+}
+
+uint32_t AddressSpace::slow_load(uint32_t addr, unsigned size) {
+  return access(addr, 0, size, false, true);
+}
+void AddressSpace::slow_store(uint32_t addr, uint32_t value, unsigned size) {
+  access(addr, value, size, true, true);
+}
+uint32_t AddressSpace::debug_read(uint32_t addr, unsigned size) {
+  return access(addr, 0, size, false, false);
+}
+void AddressSpace::debug_write(uint32_t addr, uint32_t value, unsigned size) {
+  access(addr, value, size, true, false);
+}
+
+}  // namespace gap8::memory

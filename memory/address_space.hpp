@@ -1,0 +1,117 @@
+// One core's view of the GAP8 address space: which RAM or device answers each address.
+//
+// GAP8 gives each core its own view: 0x00000000-0x003FFFFF is the FC's TCDM and FC peripherals on the
+// FC, and the cluster L1 and cluster peripherals on a cluster core (gap8/FACTS.md C). So every core
+// holds a pointer to an AddressSpace, and the SoC builds one per kind of core.
+//
+// Lookup is one table load per access, not a search: the 4 GB space is cut into 4096 chunks of 1 MB,
+// each pointing at the first window that overlaps it. RAM windows are alone in their chunk on GAP8, so
+// the inlined fast path is "table load, subtract, compare, memcpy". Devices and chunks that hold several
+// windows (the SoC peripherals) take the out-of-line slow path.
+//
+// Each window carries an access latency in cycles for this view (1 = single-cycle, as the FC's own
+// TCDM). The latency beyond one cycle accumulates until the core's timing takes it
+// (take_stall_cycles()); the numbers themselves come from the SoC's timing table, not from here.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "memory/device.hpp"
+#include "memory/ram.hpp"
+
+namespace gap8::memory {
+
+struct Window {
+  uint32_t base = 0;
+  uint32_t size = 0;       ///< bytes; base+size-1 is the last address
+  uint8_t* host = nullptr; ///< RAM storage at base, or nullptr for a device
+  Ram* ram = nullptr;
+  uint32_t ram_offset = 0; ///< offset of base inside ram (aliases map part of a RAM)
+  Device* device = nullptr;
+  uint32_t latency = 1;    ///< cycles per access from this view
+  std::string name;
+  const Window* next = nullptr;  ///< the next window starting in the same chunk, by base
+};
+
+class AddressSpace {
+ public:
+  static constexpr unsigned kChunkBits = 20;
+  static constexpr unsigned kChunks = 1u << (32 - kChunkBits);
+
+  explicit AddressSpace(std::string name);
+  AddressSpace(const AddressSpace&) = delete;
+  AddressSpace& operator=(const AddressSpace&) = delete;
+
+  const std::string& name() const { return name_; }
+
+  /// Maps [base, base+size) to ram[offset...]. Windows must not overlap.
+  void map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
+               std::string name);
+  void map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency, std::string name);
+
+  /// The window holding addr, or nullptr.
+  const Window* find(uint32_t addr) const;
+  /// The RAM window holding [addr, addr+size), or nullptr (used by the loader and the fetch path).
+  const Window* find_ram(uint32_t addr, uint32_t size) const;
+  const std::vector<std::unique_ptr<Window>>& windows() const { return windows_; }
+
+  void set_initiator(const Initiator& who) { who_ = who; }
+  const Initiator& initiator() const { return who_; }
+
+  /// Cycles beyond one that accesses since the last take_stall_cycles() cost.
+  uint32_t take_stall_cycles() {
+    uint32_t s = stall_;
+    stall_ = 0;
+    return s;
+  }
+
+  template <typename T>
+  T load(uint32_t addr) {
+    const Window* w = chunks_[addr >> kChunkBits];
+    uint32_t off = addr - w->base;
+    if (w->host != nullptr && off <= w->size - sizeof(T)) [[likely]] {
+      T v;
+      std::memcpy(&v, w->host + off, sizeof(T));
+      stall_ += w->latency - 1;
+      return v;
+    }
+    return static_cast<T>(slow_load(addr, sizeof(T)));
+  }
+
+  template <typename T>
+  void store(uint32_t addr, T value) {
+    const Window* w = chunks_[addr >> kChunkBits];
+    uint32_t off = addr - w->base;
+    if (w->host != nullptr && off <= w->size - sizeof(T)) [[likely]] {
+      std::memcpy(w->host + off, &value, sizeof(T));
+      w->ram->note_store(w->ram_offset + off, sizeof(T));
+      stall_ += w->latency - 1;
+      return;
+    }
+    slow_store(addr, static_cast<uint32_t>(value), sizeof(T));
+  }
+
+  /// Debugger/loader access: no latency, no device side effects beyond the device's own read/write.
+  uint32_t debug_read(uint32_t addr, unsigned size);
+  void debug_write(uint32_t addr, uint32_t value, unsigned size);
+
+ private:
+  void relink();
+  uint32_t slow_load(uint32_t addr, unsigned size);
+  void slow_store(uint32_t addr, uint32_t value, unsigned size);
+  uint32_t access(uint32_t addr, uint32_t value, unsigned size, bool write, bool count_latency);
+
+  std::string name_;
+  std::vector<std::unique_ptr<Window>> windows_;
+  std::array<const Window*, kChunks> chunks_{};
+  Window unmapped_;  ///< sentinel: host == nullptr, device == nullptr
+  Initiator who_;
+  uint32_t stall_ = 0;
+};
+
+}  // namespace gap8::memory

@@ -1,0 +1,268 @@
+// The RI5CY core's fetch path, execute loop and timing (rules: sim/core/timing.hpp).
+#include "sim/core/core.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+
+#include "isa/bits.hpp"
+#include "isa/formats.hpp"
+#include "sim/trace.hpp"
+
+namespace gap8::sim {
+
+Core::Core(std::string name, uint32_t hartid, memory::AddressSpace& view,
+           const isa::Decoder& decoder, const TimingParams& timing)
+    : name_(std::move(name)), view_(view), decoder_(decoder), timing_(timing) {
+  hart_.hartid = hartid;
+  hart_.mem = &view_;
+}
+
+void Core::reset(uint32_t pc) {
+  hart_.pc = pc;
+  hart_.npc = pc;
+  state_ = CoreState::kRunning;
+  load_rd_mask_ = mul_rd_mask_ = prev_writes_ = 0;
+  redirect_unaligned_ = false;
+}
+
+void Core::fault(const std::string& what) const {
+  throw GuestFault(fmt::format("{} (PC 0x{:08x}, core {})", what, hart_.pc, name_));
+}
+
+const isa::DecodedInsn& Core::fetch(uint32_t pc) {
+  uint32_t off = pc - code_base_;
+  if (off < code_size_) [[likely]] {
+    isa::DecodedInsn& d = code_slots_[off >> 1];
+    if (d.exec != nullptr) [[likely]]
+      return d;
+  }
+  return fetch_slow(pc);
+}
+
+const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
+  uint32_t off = pc - code_base_;
+  if (off >= code_size_) {
+    const memory::Window* w = view_.find(pc);
+    if (w == nullptr) fault(fmt::format("instruction fetch from unmapped address 0x{:08x}", pc));
+    if (w->host == nullptr)
+      fault(fmt::format("instruction fetch from device {} at 0x{:08x}", w->name, pc));
+    auto* cache = dynamic_cast<DecodeCache*>(w->ram->code_observer());
+    if (cache == nullptr) fault(fmt::format("instruction fetch from {} (not executable)", w->name));
+    code_base_ = w->base;
+    code_size_ = w->size;
+    code_ram_offset_ = w->ram_offset;
+    code_cache_ = cache;
+    code_slots_ = cache->slots() + w->ram_offset / 2;
+    off = pc - code_base_;
+  }
+  if (pc & 1) fault(fmt::format("instruction fetch from odd address 0x{:08x}", pc));
+  isa::DecodedInsn& d = code_slots_[off >> 1];
+  const uint8_t* p = code_cache_->ram().data() + code_ram_offset_ + off;
+  uint32_t word = uint32_t{p[0]} | (uint32_t{p[1]} << 8);
+  if ((word & 3) == 3) {
+    if (off + 4 > code_size_) fault(fmt::format("instruction at 0x{:08x} runs past {}", pc, "its memory"));
+    word |= (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24);
+  }
+  decoder_.decode(word, d);
+  d.timing_class = static_cast<uint8_t>(timing_class_of(d.tags));
+  code_cache_->ram().note_code(code_ram_offset_ + off, d.len);
+  return d;
+}
+
+// Cost of everything but the issue cycle and the load-use stall, for instructions that are not
+// kSimple. Runs after the semantics, so it sees the branch outcome, npc and the data address.
+uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor) {
+  const TimingParams& t = timing_;
+  isa::Hart& h = hart_;
+  uint32_t extra = 0;
+  switch (static_cast<TimingClass>(d.timing_class)) {
+    case TimingClass::kLoad:
+    case TimingClass::kStore: {
+      if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
+        ++stats_.loads;
+        load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
+      } else {
+        ++stats_.stores;
+      }
+      if (((h.mem_addr & 3) + h.mem_size) > 4) {
+        extra += t.misaligned_penalty;
+        stats_.misaligned += t.misaligned_penalty;
+      }
+      uint32_t mem = view_.take_stall_cycles();
+      stats_.memory += mem;
+      extra += mem;
+      break;
+    }
+    case TimingClass::kBranch:
+      ++stats_.branches;
+      if (h.taken) {
+        ++stats_.taken_branches;
+        extra += t.branch_taken_penalty;
+        stats_.branch += t.branch_taken_penalty;
+        redirect_unaligned_ = (h.npc & 2) != 0;
+      }
+      break;
+    case TimingClass::kJal:
+      extra += t.jump_penalty;
+      stats_.jump += t.jump_penalty;
+      redirect_unaligned_ = (h.npc & 2) != 0;
+      break;
+    case TimingClass::kJalr: {
+      uint32_t e = t.jump_penalty + ((prev_writes_ & isa::reg_bit(d.rs1)) ? t.jalr_dependency_stall : 0);
+      extra += e;
+      stats_.jump += e;
+      redirect_unaligned_ = (h.npc & 2) != 0;
+      break;
+    }
+    case TimingClass::kMul:
+      mul_rd_mask_ = t.mul_result_latency > 1 ? (d.writes & isa::reg_bit(d.rd)) : 0;
+      break;
+    case TimingClass::kMulH:
+      extra += t.mulh_cycles - 1;
+      stats_.multicycle += t.mulh_cycles - 1;
+      break;
+    case TimingClass::kDiv: {
+      uint32_t c = t.div_cycles(divisor);
+      extra += c - 1;
+      stats_.multicycle += c - 1;
+      break;
+    }
+    case TimingClass::kCsr:
+      extra += t.csr_cycles - 1;
+      stats_.multicycle += t.csr_cycles - 1;
+      break;
+    case TimingClass::kMret:
+      extra += t.mret_cycles - 1;
+      stats_.multicycle += t.mret_cycles - 1;
+      redirect_unaligned_ = (h.npc & 2) != 0;
+      break;
+    case TimingClass::kTrapEntry:
+      extra += t.trap_entry_cycles - 1;
+      stats_.multicycle += t.trap_entry_cycles - 1;
+      break;
+    case TimingClass::kWfi:
+      state_ = CoreState::kSleeping;
+      until_ = 0;
+      break;
+    case TimingClass::kEbreak:
+      if (h.halted) {
+        state_ = CoreState::kHalted;
+        until_ = 0;
+      }
+      break;
+    case TimingClass::kHwLoopSetup:
+      extra += t.hwloop_setup_cycles - 1;
+      stats_.multicycle += t.hwloop_setup_cycles - 1;
+      break;
+    case TimingClass::kElw:
+    case TimingClass::kSimple:
+      break;
+  }
+  (void)pc;
+  return extra;
+}
+
+// RI5CY hardware loops (gap8/FACTS.md A "Hardware loops"): when the instruction at a loop's end
+// address (inclusive) completes without a taken control transfer, the count drops and, if still
+// non-zero, execution continues at the loop start with no penalty. Loop 0 is the inner loop and is
+// checked first; when it exits at an end shared with loop 1, loop 1 is checked next.
+void Core::hwloop_step(uint32_t pc) {
+  isa::Hart& h = hart_;
+  const isa::DecodedInsn& d = code_slots_[(pc - code_base_) >> 1];
+  if (h.npc != pc + d.len) return;  // a taken branch or jump leaves the body
+  for (isa::HwLoop& l : h.hwloop) {
+    if (l.count == 0 || pc != l.end) continue;
+    if (--l.count != 0) {
+      h.npc = l.start;
+      break;
+    }
+  }
+  h.hwloop_armed = h.hwloop[0].count != 0 || h.hwloop[1].count != 0;
+}
+
+template <bool kTrace>
+void Core::loop() {
+  isa::Hart& h = hart_;
+  const TimingParams& t = timing_;
+  while (h.cycle < until_) {
+    const uint32_t pc = h.pc;
+    const isa::DecodedInsn& d = fetch(pc);
+    uint32_t cost = 1;
+    if ((d.reads | d.writes) & (load_rd_mask_ | mul_rd_mask_)) [[unlikely]] {
+      uint32_t s = (d.reads | d.writes) & load_rd_mask_ ? t.load_use_stall : t.mul_result_latency - 1;
+      (((d.reads | d.writes) & load_rd_mask_) ? stats_.load_use : stats_.multicycle) += s;
+      cost += s;
+    }
+    if (redirect_unaligned_) [[unlikely]] {
+      if (d.len == 4) {
+        cost += t.unaligned_target_penalty;
+        stats_.jump += t.unaligned_target_penalty;
+      }
+      redirect_unaligned_ = false;
+    }
+    load_rd_mask_ = 0;
+    mul_rd_mask_ = 0;
+    uint32_t divisor = 0;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
+      // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
+      uint32_t v = h.x[d.rs2];
+      bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
+      divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
+    }
+    h.npc = pc + d.len;
+    d.exec(h, d);
+    h.x[0] = 0;
+    if (d.timing_class != static_cast<uint8_t>(TimingClass::kSimple)) cost += dynamic_cost(d, pc, divisor);
+    prev_writes_ = d.writes;
+    if (h.hwloop_armed) [[unlikely]]
+      hwloop_step(pc);
+    ++stats_.base;
+    ++stats_.instructions;
+    ++h.instret;
+    h.cycle += cost;
+    if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);
+    h.pc = h.npc;
+  }
+}
+
+uint64_t Core::run(uint64_t until) {
+  if (state_ != CoreState::kRunning) return hart_.cycle;
+  until_ = until;
+  for (;;) {
+    try {
+      if (tracer_ != nullptr)
+        loop<true>();
+      else
+        loop<false>();
+      return hart_.cycle;
+    } catch (const isa::IllegalCsr& e) {
+      const isa::DecodedInsn& d = fetch(hart_.pc);
+      if (!hart_.illegal_traps)
+        fault(fmt::format("illegal instruction 0x{:08x} ({}: CSR 0x{:03x} does not exist or is "
+                          "read-only)",
+                          d.raw, decoder_.disassemble(d, hart_.pc), e.csr));
+      hart_.take_exception(isa::cause::kIllegalInstruction, isa::vector::kIllegal, d.raw);
+      ++hart_.cycle;
+      ++stats_.base;
+      hart_.pc = hart_.npc;
+    } catch (const isa::IllegalInstruction& e) {
+      fault(e.len == 2 ? fmt::format("illegal instruction 0x{:04x}", e.word)
+                       : fmt::format("illegal instruction 0x{:08x}", e.word));
+    } catch (const UnmappedAccess& e) {
+      fault(e.what());
+    }
+  }
+}
+
+void Core::sleep_until(uint64_t cycle) {
+  if (cycle > hart_.cycle) {
+    stats_.sleep += cycle - hart_.cycle;
+    hart_.cycle = cycle;
+  }
+}
+
+template void Core::loop<true>();
+template void Core::loop<false>();
+
+}  // namespace gap8::sim

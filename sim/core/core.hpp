@@ -1,0 +1,109 @@
+// A RI5CY core as GAP8 has nine of them (the FC and eight cluster cores): the fetch path through the
+// decode cache, the execute loop, and the pipeline timing of sim/core/timing.hpp.
+//
+// The loop is written for speed: one predecoded slot per PC (no decode per execution), one indirect
+// call per instruction into the row's semantics (no virtual call), x0 cleared after each
+// instruction, and every non-trivial timing rule behind one test of the timing class. Tracing is a
+// second instantiation of the same loop, so the fast one carries no trace test.
+//
+// run(until) executes until the core's cycle count reaches `until`, the core sleeps or halts, or
+// something asks it to stop (request_stop(), used by the exit register).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "isa/decoder.hpp"
+#include "isa/hart.hpp"
+#include "sim/core/decode_cache.hpp"
+#include "sim/core/timing.hpp"
+
+namespace gap8::sim {
+
+class Tracer;
+
+/// Where a core's cycles went. Every cycle is in exactly one bucket: cycles == sum of the buckets.
+struct CoreStats {
+  uint64_t instructions = 0;
+  uint64_t base = 0;            ///< one issue cycle per instruction
+  uint64_t load_use = 0;        ///< load-use (and load WAW) stalls
+  uint64_t branch = 0;          ///< taken-branch penalties
+  uint64_t jump = 0;            ///< jal/jalr penalties, jalr dependency, unaligned targets
+  uint64_t multicycle = 0;      ///< mulh, div/rem, mul latency, mret, CSR, trap entry
+  uint64_t misaligned = 0;      ///< extra accesses of misaligned loads/stores
+  uint64_t memory = 0;          ///< latency of memories slower than one cycle (L2, peripherals)
+  uint64_t sleep = 0;           ///< cycles spent asleep (wfi, event wait)
+  uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0;
+
+  uint64_t cycles() const {
+    return base + load_use + branch + jump + multicycle + misaligned + memory + sleep;
+  }
+};
+
+enum class CoreState : uint8_t { kRunning, kSleeping, kHalted, kOff };
+
+class Core {
+ public:
+  Core(std::string name, uint32_t hartid, memory::AddressSpace& view, const isa::Decoder& decoder,
+       const TimingParams& timing);
+  Core(const Core&) = delete;
+  Core& operator=(const Core&) = delete;
+
+  const std::string& name() const { return name_; }
+  isa::Hart& hart() { return hart_; }
+  const isa::Hart& hart() const { return hart_; }
+  const CoreStats& stats() const { return stats_; }
+  CoreState state() const { return state_; }
+  uint64_t cycle() const { return hart_.cycle; }
+  const isa::Decoder& decoder() const { return decoder_; }
+
+  void reset(uint32_t pc);
+  void set_state(CoreState s) { state_ = s; }
+  void set_tracer(Tracer* t) { tracer_ = t; }
+
+  /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
+  /// Throws GuestFault for an illegal instruction (unless the hart traps them), an unmapped access
+  /// or a fetch outside RAM, with the core's name and the PC in the message.
+  uint64_t run(uint64_t until);
+  /// Makes run() return after the current instruction (e.g. the program wrote its exit status).
+  void request_stop() { until_ = 0; }
+
+  /// Advances a sleeping core's clock to `cycle`, counting the gap as sleep.
+  void sleep_until(uint64_t cycle);
+
+  /// The predecoded instruction at pc (decoding it if needed); throws GuestFault if pc is not in RAM.
+  const isa::DecodedInsn& fetch(uint32_t pc);
+
+ private:
+  template <bool kTrace>
+  void loop();
+  const isa::DecodedInsn& fetch_slow(uint32_t pc);
+  uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
+  void hwloop_step(uint32_t pc);
+  [[noreturn]] void fault(const std::string& what) const;
+
+  std::string name_;
+  isa::Hart hart_;
+  memory::AddressSpace& view_;
+  const isa::Decoder& decoder_;
+  const TimingParams& timing_;
+  CoreStats stats_;
+  CoreState state_ = CoreState::kOff;
+  Tracer* tracer_ = nullptr;
+  uint64_t until_ = 0;
+
+  // Current code window: [code_base_, code_base_ + code_size_) maps onto code_slots_.
+  uint32_t code_base_ = 0;
+  uint32_t code_size_ = 0;
+  isa::DecodedInsn* code_slots_ = nullptr;
+  DecodeCache* code_cache_ = nullptr;
+  uint32_t code_ram_offset_ = 0;
+
+  // Pipeline state carried between instructions.
+  uint32_t load_rd_mask_ = 0;   ///< rd of a load in the previous instruction
+  uint32_t mul_rd_mask_ = 0;    ///< rd of a mul in the previous instruction
+  uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
+  bool redirect_unaligned_ = false;  ///< previous instruction jumped to a 2-byte aligned target
+};
+
+}  // namespace gap8::sim

@@ -1,0 +1,58 @@
+// Tag -> timing class mapping and the named-parameter listing of TimingParams.
+#include "sim/core/timing.hpp"
+
+#include "isa/insn.hpp"
+
+namespace gap8::sim {
+
+TimingClass timing_class_of(uint32_t tags) {
+  using namespace isa::tag;
+  if (tags & kElw) return TimingClass::kElw;
+  if (tags & kLoad) return TimingClass::kLoad;
+  if (tags & kStore) return TimingClass::kStore;
+  if (tags & kBranch) return TimingClass::kBranch;
+  if (tags & kJal) return TimingClass::kJal;
+  if (tags & kJalr) return TimingClass::kJalr;
+  if (tags & kMulH) return TimingClass::kMulH;
+  if (tags & kMul) return TimingClass::kMul;
+  if (tags & kDiv) return TimingClass::kDiv;
+  if (tags & kCsr) return TimingClass::kCsr;
+  if (tags & kMret) return TimingClass::kMret;
+  if (tags & kEcall) return TimingClass::kTrapEntry;
+  if (tags & kWfi) return TimingClass::kWfi;
+  if (tags & kEbreak) return TimingClass::kEbreak;
+  if (tags & kHwLoop) return TimingClass::kHwLoopSetup;
+  return TimingClass::kSimple;
+}
+
+const std::vector<TimingParams::Entry>& TimingParams::entries() {
+  static const std::vector<Entry> kEntries = {
+      {"load_use_stall", &TimingParams::load_use_stall, "FACTS.md B Load-use (RTL18 load_stall)"},
+      {"branch_taken_penalty", &TimingParams::branch_taken_penalty, "FACTS.md B Taken branch (CV1)"},
+      {"jump_penalty", &TimingParams::jump_penalty, "FACTS.md B jal/jalr (CV1)"},
+      {"jalr_dependency_stall", &TimingParams::jalr_dependency_stall, "FACTS.md B jal/jalr (RTL18 jr_stall)"},
+      {"unaligned_target_penalty", &TimingParams::unaligned_target_penalty, "FACTS.md B (CV1)"},
+      {"mul_result_latency", &TimingParams::mul_result_latency, "FACTS.md B mul [U]: RTL 1, gvsoc 2"},
+      {"mulh_cycles", &TimingParams::mulh_cycles, "FACTS.md B mulh (RTL18 riscv_mult)"},
+      {"div_base", &TimingParams::div_base, "FACTS.md B div/rem (gvsoc clz+3)"},
+      {"div_by_zero_cycles", &TimingParams::div_by_zero_cycles, "FACTS.md B div/rem (CV1 worst case)"},
+      {"misaligned_penalty", &TimingParams::misaligned_penalty, "FACTS.md B Misaligned (DS16)"},
+      {"csr_cycles", &TimingParams::csr_cycles, "FACTS.md B CSR (RTL18)"},
+      {"mret_cycles", &TimingParams::mret_cycles, "FACTS.md B CSR (gvsoc mret 5)"},
+      {"trap_entry_cycles", &TimingParams::trap_entry_cycles, "[U] pipeline flush, as a taken branch"},
+      {"hwloop_setup_cycles", &TimingParams::hwloop_setup_cycles, "FACTS.md B Hardware loops (DS16)"},
+  };
+  return kEntries;
+}
+
+bool TimingParams::set(const std::string& name, uint32_t value) {
+  for (const Entry& e : entries()) {
+    if (name == e.name) {
+      this->*e.field = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace gap8::sim

@@ -1,0 +1,28 @@
+// Loads an ELF32 RISC-V executable into the GAP8 memory map by its PT_LOAD segments.
+//
+// Segments are placed at their physical address (p_paddr), as the GAP8 bridge (plpbridge) loads
+// them: GAP8 programs link data with an L2 load address and an L1 or FC-TCDM run address, and the
+// runtime copies them at boot. Every byte of every segment must land in RAM of the given view;
+// anything else is a BadInputError naming the segment and the address.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "memory/address_space.hpp"
+#include "sim/symbols.hpp"
+
+namespace gap8::sim {
+
+struct LoadedProgram {
+  std::string path;
+  uint32_t entry = 0;
+  SymbolTable symbols;
+  uint32_t segments = 0;
+  uint64_t bytes = 0;
+};
+
+/// Throws NoInputError if the file cannot be opened, BadInputError for anything not loadable.
+LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view);
+
+}  // namespace gap8::sim

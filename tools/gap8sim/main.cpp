@@ -1,0 +1,187 @@
+// gap8sim: the command-line front end. Parses options, builds the SoC, loads and runs the program,
+// prints results on stdout and diagnostics through spdlog, and exits with the program's status or
+// one of the codes of sim/error.hpp (documented in README.md).
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "sim/error.hpp"
+#include "sim/soc/gap8_soc.hpp"
+#include "sim/trace.hpp"
+#include "sim/version.hpp"
+
+namespace po = boost::program_options;
+using namespace gap8;
+
+namespace {
+
+constexpr uint64_t kDefaultMaxCycles = 10'000'000'000ull;
+
+void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r,
+                   double host_s) {
+  const soc::Gap8Soc& soc_const = soc;
+  const sim::CoreStats& s = soc.fc().stats();
+  double mips = host_s > 0 ? static_cast<double>(r.instructions) / host_s / 1e6 : 0.0;
+  fmt::print("--- gap8sim summary ---\n");
+  fmt::print("program          {}\n", soc_const.program().path);
+  if (r.reason == soc::StopReason::kExit)
+    fmt::print("exit status      {}\n", r.exit_status);
+  else
+    fmt::print("stopped          cycle limit reached\n");
+  fmt::print("FC cycles        {}\n", r.fc_cycles);
+  fmt::print("FC instructions  {}\n", r.instructions);
+  fmt::print("FC IPC           {:.3f}\n",
+             r.fc_cycles ? static_cast<double>(r.instructions) / static_cast<double>(r.fc_cycles) : 0.0);
+  fmt::print("simulated time   {:.3f} us at FC {} MHz\n", r.simulated_us, soc_const.config().fc_mhz);
+  fmt::print("FC cycles by cause: issue {}, load-use {}, branch {}, jump {}, multi-cycle {}, "
+             "misaligned {}, memory latency {}, sleep {}\n",
+             s.base, s.load_use, s.branch, s.jump, s.multicycle, s.misaligned, s.memory, s.sleep);
+  fmt::print("loads {}, stores {}, branches {} ({} taken)\n", s.loads, s.stores, s.branches,
+             s.taken_branches);
+  fmt::print("host time        {:.3f} s ({:.1f} MIPS)\n", host_s, mips);
+}
+
+int run(int argc, char** argv) {
+  po::options_description opts("Options");
+  std::string trace_path, trace_core, log_level = "warn";
+  std::vector<std::string> timing_overrides;
+  uint64_t max_cycles = kDefaultMaxCycles;
+  double fc_mhz = 50.0;
+  // clang-format off
+  opts.add_options()
+      ("help,h", "print this help and exit")
+      ("version", "print the version and exit")
+      ("max-cycles", po::value<uint64_t>(&max_cycles)->default_value(kDefaultMaxCycles),
+       "stop after this many FC cycles (exit code 124)")
+      ("trace", po::value<std::string>(&trace_path),
+       "write an instruction trace to FILE ('-' for stdout)")
+      ("trace-core", po::value<std::string>(&trace_core), "trace only this core (FC, CL0..CL7)")
+      ("summary", "print instructions, cycles, stalls and simulated time at the end")
+      ("fc-mhz", po::value<double>(&fc_mhz)->default_value(50.0), "FC clock in MHz (simulated time)")
+      ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
+      ("timing", po::value<std::vector<std::string>>(&timing_overrides)->composing(),
+       "override a timing parameter: NAME=VALUE (see --list-timing)")
+      ("list-timing", "print the timing parameters with their values and sources, then exit")
+      ("log-level", po::value<std::string>(&log_level)->default_value("warn"),
+       "diagnostics: trace, debug, info, warn, error, off")
+      ("program", po::value<std::string>(), "the GAP8 ELF program to run");
+  // clang-format on
+  po::positional_options_description pos;
+  pos.add("program", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    spdlog::error("{} (try --help)", e.what());
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  if (vm.count("help")) {
+    std::cout << "Usage: gap8sim [options] program.elf\n\n"
+              << "Simulates a GAP8 program on the fabric controller; the program's stdout appears\n"
+              << "on gap8sim's stdout and gap8sim exits with the program's exit status.\n\n"
+              << opts << "\nExit codes: the program's status, or 64 usage, 65 bad ELF, 66 cannot\n"
+              << "open the file, 70 guest fault (illegal instruction, unmapped access, ebreak),\n"
+              << "71 deadlock, 124 cycle limit.\n";
+    return 0;
+  }
+  if (vm.count("version")) {
+    fmt::print("gap8sim {}\n", kVersion);
+    return 0;
+  }
+  soc::SocConfig cfg;
+  for (const std::string& o : timing_overrides) {
+    auto eq = o.find('=');
+    if (eq == std::string::npos) {
+      spdlog::error("--timing expects NAME=VALUE, got '{}'", o);
+      return static_cast<int>(ExitCode::kUsage);
+    }
+    try {
+      size_t used = 0;
+      unsigned long v = std::stoul(o.substr(eq + 1), &used);
+      if (used != o.size() - eq - 1 || !cfg.timing.set(o.substr(0, eq), static_cast<uint32_t>(v))) {
+        spdlog::error("unknown timing parameter or bad value in '{}' (see --list-timing)", o);
+        return static_cast<int>(ExitCode::kUsage);
+      }
+    } catch (const std::exception&) {
+      spdlog::error("bad value in --timing '{}'", o);
+      return static_cast<int>(ExitCode::kUsage);
+    }
+  }
+  if (vm.count("list-timing")) {
+    for (const auto& e : sim::TimingParams::entries())
+      fmt::print("{:<26} {:>4}  {}\n", e.name, cfg.timing.*e.field, e.source);
+    return 0;
+  }
+  if (!vm.count("program")) {
+    spdlog::error("no program given (usage: gap8sim [options] program.elf)");
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  if (fc_mhz <= 0) {
+    spdlog::error("--fc-mhz must be positive");
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  cfg.fc_mhz = fc_mhz;
+  cfg.illegal_traps = vm.count("trap-illegal") != 0;
+
+  soc::Gap8Soc soc(cfg);
+  const auto& prog = soc.load(vm["program"].as<std::string>());
+  spdlog::info("loaded {}: {} segments, {} bytes, entry 0x{:08x}, {} symbols", prog.path,
+               prog.segments, prog.bytes, prog.entry, prog.symbols.symbols().size());
+
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> trace_file(nullptr, std::fclose);
+  std::unique_ptr<sim::Tracer> tracer;
+  if (!trace_path.empty()) {
+    std::FILE* f = stdout;
+    if (trace_path != "-") {
+      trace_file.reset(std::fopen(trace_path.c_str(), "w"));
+      if (!trace_file) {
+        spdlog::error("cannot write trace file {}", trace_path);
+        return static_cast<int>(ExitCode::kUsage);
+      }
+      f = trace_file.get();
+    }
+    sim::TraceFilter filter;
+    filter.core = trace_core;
+    tracer = std::make_unique<sim::Tracer>(f, &prog.symbols, filter);
+    soc.set_tracer(tracer.get());
+  }
+
+  auto t0 = std::chrono::steady_clock::now();
+  soc::RunResult r = soc.run(max_cycles);
+  double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (vm.count("summary")) print_summary(soc, r, host_s);
+  std::fflush(stdout);
+  if (r.reason == soc::StopReason::kCycleLimit) {
+    spdlog::error("cycle limit reached: {} FC cycles (PC 0x{:08x}); raise it with --max-cycles",
+                  r.fc_cycles, soc.fc().hart().pc);
+    return static_cast<int>(ExitCode::kCycleLimit);
+  }
+  return static_cast<int>(r.exit_status & 0xFF);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("gap8sim"));
+  spdlog::set_pattern("gap8sim: %l: %v");
+  try {
+    return run(argc, argv);
+  } catch (const SimError& e) {
+    std::fflush(stdout);
+    spdlog::error("{}", e.what());
+    return static_cast<int>(e.code());
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    spdlog::critical("internal error: {}", e.what());
+    return 1;
+  }
+}
