@@ -10,3 +10,30 @@ target_compile_definitions(gap8sim_unit_tests PRIVATE
   GAP8SIM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   GAP8SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(gap8sim_unit_tests DISCOVERY_TIMEOUT 60)
+
+# ---- Command-line tests: bad input gets one clear message and a distinct exit code ----------------
+set(RUN_PROGRAM ${CMAKE_CURRENT_SOURCE_DIR}/run_program.cmake)
+function(gap8sim_cli_test name)
+  cmake_parse_arguments(T "" "ELF;EXIT;STDERR;STDOUT_FILE" "ARGS" ${ARGN})
+  set(extra)
+  if(DEFINED T_STDERR)
+    list(APPEND extra "-DEXPECTED_STDERR=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDOUT_FILE)
+    list(APPEND extra "-DEXPECTED_STDOUT=${T_STDOUT_FILE}")
+  endif()
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> "-DELF=${T_ELF}" -DEXPECTED_EXIT=${T_EXIT}
+            "-DARGS=${T_ARGS}" ${extra} -P ${RUN_PROGRAM})
+endfunction()
+
+gap8sim_cli_test(missing_file ELF /nonexistent/program.elf EXIT 66 STDERR "cannot open")
+gap8sim_cli_test(not_elf ELF ${CMAKE_SOURCE_DIR}/CMakeLists.txt EXIT 65 STDERR "not an ELF file")
+# The host's own gap8sim binary: an ELF64 x86-64 executable.
+gap8sim_cli_test(elf64 ELF $<TARGET_FILE:gap8sim> EXIT 65 STDERR "not ELF32")
+gap8sim_cli_test(no_program ELF "" EXIT 64 STDERR "no program given")
+gap8sim_cli_test(bad_option ELF "" ARGS --no-such-option EXIT 64 STDERR "unrecognised option|unrecognized option")
+gap8sim_cli_test(bad_timing ELF "" ARGS --timing;nope=3 EXIT 64 STDERR "unknown timing parameter")
+gap8sim_cli_test(help ELF "" ARGS --help EXIT 0)
+gap8sim_cli_test(version ELF "" ARGS --version EXIT 0)
+gap8sim_cli_test(list_timing ELF "" ARGS --list-timing EXIT 0)

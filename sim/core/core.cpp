@@ -217,7 +217,6 @@ void Core::loop() {
     prev_writes_ = d.writes;
     if (h.hwloop_armed) [[unlikely]]
       hwloop_step(pc);
-    ++stats_.base;
     ++stats_.instructions;
     ++h.instret;
     h.cycle += cost;
@@ -244,7 +243,7 @@ uint64_t Core::run(uint64_t until) {
                           d.raw, decoder_.disassemble(d, hart_.pc), e.csr));
       hart_.take_exception(isa::cause::kIllegalInstruction, isa::vector::kIllegal, d.raw);
       ++hart_.cycle;
-      ++stats_.base;
+      ++stats_.instructions;
       hart_.pc = hart_.npc;
     } catch (const isa::IllegalInstruction& e) {
       fault(e.len == 2 ? fmt::format("illegal instruction 0x{:04x}", e.word)

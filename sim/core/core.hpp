@@ -24,8 +24,7 @@ class Tracer;
 
 /// Where a core's cycles went. Every cycle is in exactly one bucket: cycles == sum of the buckets.
 struct CoreStats {
-  uint64_t instructions = 0;
-  uint64_t base = 0;            ///< one issue cycle per instruction
+  uint64_t instructions = 0;    ///< also the issue cycles: one per instruction
   uint64_t load_use = 0;        ///< load-use (and load WAW) stalls
   uint64_t branch = 0;          ///< taken-branch penalties
   uint64_t jump = 0;            ///< jal/jalr penalties, jalr dependency, unaligned targets
@@ -36,7 +35,7 @@ struct CoreStats {
   uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0;
 
   uint64_t cycles() const {
-    return base + load_use + branch + jump + multicycle + misaligned + memory + sleep;
+    return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep;
   }
 };
 

@@ -41,7 +41,7 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r,
   fmt::print("simulated time   {:.3f} us at FC {} MHz\n", r.simulated_us, soc_const.config().fc_mhz);
   fmt::print("FC cycles by cause: issue {}, load-use {}, branch {}, jump {}, multi-cycle {}, "
              "misaligned {}, memory latency {}, sleep {}\n",
-             s.base, s.load_use, s.branch, s.jump, s.multicycle, s.misaligned, s.memory, s.sleep);
+             s.instructions, s.load_use, s.branch, s.jump, s.multicycle, s.misaligned, s.memory, s.sleep);
   fmt::print("loads {}, stores {}, branches {} ({} taken)\n", s.loads, s.stores, s.branches,
              s.taken_branches);
   fmt::print("host time        {:.3f} s ({:.1f} MIPS)\n", host_s, mips);
