@@ -30,7 +30,9 @@ void Core::fault(const std::string& what) const {
   throw GuestFault(fmt::format("{} (PC 0x{:08x}, core {})", what, hart_.pc, name_));
 }
 
-const isa::DecodedInsn& Core::fetch(uint32_t pc) {
+const isa::DecodedInsn& Core::fetch(uint32_t pc) { return fetch_fast(pc); }
+
+[[gnu::always_inline]] inline const isa::DecodedInsn& Core::fetch_fast(uint32_t pc) {
   uint32_t off = pc - code_base_;
   if (off < code_size_) [[likely]] {
     isa::DecodedInsn& d = code_slots_[off >> 1];
@@ -187,7 +189,7 @@ void Core::loop() {
   const TimingParams& t = timing_;
   while (h.cycle < until_) {
     const uint32_t pc = h.pc;
-    const isa::DecodedInsn& d = fetch(pc);
+    const isa::DecodedInsn& d = fetch_fast(pc);
     uint32_t cost = 1;
     if ((d.reads | d.writes) & (load_rd_mask_ | mul_rd_mask_)) [[unlikely]] {
       uint32_t s = (d.reads | d.writes) & load_rd_mask_ ? t.load_use_stall : t.mul_result_latency - 1;
@@ -213,7 +215,19 @@ void Core::loop() {
     h.npc = pc + d.len;
     d.exec(h, d);
     h.x[0] = 0;
-    if (d.timing_class != static_cast<uint8_t>(TimingClass::kSimple)) cost += dynamic_cost(d, pc, divisor);
+    if (d.timing_class != static_cast<uint8_t>(TimingClass::kSimple)) [[unlikely]] {
+      if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad) && h.mem_size == 4 &&
+          (h.mem_addr & 3) == 0) {
+        // The common case of the load path, kept inline: an aligned word load.
+        ++stats_.loads;
+        load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
+        uint32_t mem = view_.take_stall_cycles();
+        stats_.memory += mem;
+        cost += mem;
+      } else {
+        cost += dynamic_cost(d, pc, divisor);
+      }
+    }
     prev_writes_ = d.writes;
     if (h.hwloop_armed) [[unlikely]]
       hwloop_step(pc);

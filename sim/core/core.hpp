@@ -76,6 +76,7 @@ class Core {
  private:
   template <bool kTrace>
   void loop();
+  const isa::DecodedInsn& fetch_fast(uint32_t pc);
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
   void hwloop_step(uint32_t pc);
