@@ -48,6 +48,10 @@ add_library(libgap8sim STATIC
   isa/rv32m.cpp
   isa/rvc.cpp
   isa/xpulpv2.cpp
+  isa/xpulpv2_alu.cpp
+  isa/xpulpv2_hwloop.cpp
+  isa/xpulpv2_mem.cpp
+  isa/xpulpv2_simd.cpp
   memory/address_space.cpp
   sim/core/core.cpp
   sim/core/timing.cpp

@@ -64,7 +64,25 @@ enum class Format : uint8_t {
   kCsrI,     // rd, csr (imm), uimm5 (imm2)
   kNone,     // no operands (ecall, ebreak, mret, wfi)
   kFence,    // pred, succ (imm2 = bits 27:20)
-  kFirstExtension  // extension formats follow (isa/xpulpv2*)
+  kFirstExtension,  // extension formats follow (isa/xpulpv2*)
+  // Xpulpv2 / Xgap8 (isa/xpulpv2.cpp). Registers not listed sit in their usual fields.
+  kLoadPostImm,   // rd, imm12(rs1!)      imm = I-type immediate; rs1 written back
+  kLoadRR,        // rd, rs2(rs1)
+  kLoadRRPost,    // rd, rs2(rs1!)
+  kStorePostImm,  // rs2, imm12(rs1!)     imm = S-type immediate
+  kStoreRR,       // rs2, rs3(rs1)        rs3 = bits 11:7 (the rd field)
+  kStoreRRPost,   // rs2, rs3(rs1!)
+  kRUimm5,        // rd, rs1, uimm5       imm = bits 24:20 (p.clip Is2)
+  kBitImm,        // rd, rs1, Is3, Is2    imm = Is3 (29:25, width-1), imm2 = Is2 (24:20, position)
+  kRShift5,       // rd, rs1, rs2, Is3    imm = Is3 (29:25)
+  kHwLoopI,       // L, target            rd = L (bit 7), imm = uimm12 << 1 (offset from pc)
+  kHwLoopCountI,  // L, uimm12            rd = L, imm = uimm12
+  kHwLoopR,       // L, rs1               rd = L
+  kHwLoopRI,      // L, rs1, target       rd = L, imm = uimm12 << 1
+  kHwLoopII,      // L, uimm12, target    rd = L, imm = uimm5 (19:15) << 1, imm2 = uimm12 (count)
+  kBranchImm5,    // rs1, simm5, target   imm = B-type offset, imm2 = Sext(bits 24:20)
+  kVecImm6S,      // rd, rs1, simm6       imm = Sext({bits 24:20, bit 25}) (Imm6[0] = bit 25)
+  kVecImm6U,      // rd, rs1, uimm6       imm = Zext({bits 24:20, bit 25})
 };
 
 struct InsnDef {
