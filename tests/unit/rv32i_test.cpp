@@ -556,13 +556,13 @@ TEST(Rv32iIllegal, CompressedIllegalReportsSixteenBits) {
   }
 }
 
+// Words that are neither RV32IMC nor Xpulpv2 (branch funct3 2/3 are p.beqimm/p.bneimm on GAP8).
 TEST(Rv32iIllegal, Rv64ShiftAmountsAndUnknownFunctsAreIllegal) {
   for (uint32_t word : {0x02005013u,  // srli with shamt[5] = 1 (RV64 only)
                         0x02001013u,  // slli with shamt[5] = 1
                         0x42005013u,  // srai with shamt[5] = 1
                         0x40001033u,  // sll with funct7 0x20
                         0x00003067u,  // jalr with funct3 3
-                        0x00002063u,  // branch funct3 2
                         0x00003003u,  // ld (RV64)
                         0x00004073u,  // system funct3 4
                         0x00200073u,  // uret-like word, not GAP8
