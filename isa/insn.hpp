@@ -83,6 +83,7 @@ enum class Format : uint8_t {
   kBranchImm5,    // rs1, simm5, target   imm = B-type offset, imm2 = Sext(bits 24:20)
   kVecImm6S,      // rd, rs1, simm6       imm = Sext({bits 24:20, bit 25}) (Imm6[0] = bit 25)
   kVecImm6U,      // rd, rs1, uimm6       imm = Zext({bits 24:20, bit 25})
+  kVecImm6Shift,  // rd, rs1, uimm6       as kVecImm6U (a shift amount; printed with 4 bits)
 };
 
 struct InsnDef {

@@ -100,6 +100,7 @@ void extract_extension_operands(Format f, uint32_t w, uint32_t tags, DecodedInsn
       reads = reg_bit(d.rs1);
       break;
     case kVecImm6U:
+    case kVecImm6Shift:
       d.rs2 = 0;
       d.imm = static_cast<int32_t>(imm6(w));
       reads = reg_bit(d.rs1);
@@ -122,8 +123,12 @@ void print_extension_operands(Format f, const DecodedInsn& d, uint32_t pc, std::
     case kStoreRR: out += fmt::format("{},{}({})", r(d.rs2), r(d.rs3), r(d.rs1)); break;
     case kStoreRRPost: out += fmt::format("{},{}({}!)", r(d.rs2), r(d.rs3), r(d.rs1)); break;
     case kRUimm5:
-    case kVecImm6S:
-    case kVecImm6U: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), d.imm); break;
+    case kVecImm6S: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), d.imm); break;
+    // GAP8's objdump prints an unsigned Imm6 with 5 bits (Imm6 & 31: 0x37f16d57 has Imm6 = 63 and
+    // prints 31) and a shift amount with 4 (Imm6 & 15: 0x42f6e357, Imm6 = 31, prints 15), as
+    // gap8/objdump_reference.tsv shows. Only the text: the semantics use all six bits.
+    case kVecImm6U: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), d.imm & 31); break;
+    case kVecImm6Shift: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), d.imm & 15); break;
     case kBitImm: out += fmt::format("{},{},{},{}", r(d.rd), r(d.rs1), d.imm, d.imm2); break;
     case kRShift5: out += fmt::format("{},{},{},{}", r(d.rd), r(d.rs1), r(d.rs2), d.imm); break;
     case kHwLoopI: out += fmt::format("{},{:x}", r(d.rd), target); break;

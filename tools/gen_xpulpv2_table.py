@@ -118,7 +118,12 @@ def main():
         elif fmt == "HWLOOP-I":
             f = "kHwLoopCountI" if m == "lp.counti" else "kHwLoopI"
         elif fmt == "V-RI6":
-            f = "kVecImm6S" if "signed -32" in r["ops"] else "kVecImm6U"
+            if "signed -32" in r["ops"]:
+                f = "kVecImm6S"
+            elif "shift amount" in r["ops"]:
+                f = "kVecImm6Shift"
+            else:
+                f = "kVecImm6U"
         else:
             raise SystemExit(f"unknown format {fmt} ({m})")
         r["format"] = f
