@@ -98,8 +98,9 @@ if(GAP8SIM_BUILD_WORKLOADS)
     ExternalProject_Add(workloads
       SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/workloads
       BINARY_DIR ${GAP8SIM_WORKLOADS_DIR}
+      # No CMAKE_BUILD_TYPE: the toolchain file's -O2 is what the expected outputs and cycle
+      # counts were made with.
       CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/workloads/cmake/riscv-gap8.cmake
-                 -DCMAKE_BUILD_TYPE=Release
       INSTALL_COMMAND ""
       BUILD_ALWAYS ON
       USES_TERMINAL_BUILD ON)

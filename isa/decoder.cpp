@@ -85,6 +85,8 @@ bool Decoder::decode(uint32_t word, DecodedInsn& d) const {
       constexpr uint32_t kNoDest = tag::kNoRd | tag::kStore | tag::kBranch;
       d.writes = (row.tags & kNoDest) ? 0u : reg_bit(d.rd);
       if (row.tags & tag::kPostInc) d.writes |= reg_bit(d.rs1);
+      if ((row.tags & (tag::kLoad | tag::kStore)) && d.addr_mode == AddrMode::kNone)
+        d.addr_mode = (row.tags & tag::kPostInc) ? AddrMode::kRs1 : AddrMode::kRs1Imm;
       return true;
     }
   }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "isa/insn.hpp"
 #include "memory/address_space.hpp"
 
 namespace gap8::isa {
@@ -108,5 +109,17 @@ class Hart {
   /// Returns from a trap (mret).
   void mret();
 };
+
+/// The address the load or store d will access, from the current registers.
+inline uint32_t effective_address(const Hart& h, const struct DecodedInsn& d) {
+  switch (d.addr_mode) {
+    case AddrMode::kRs1Imm: return h.x[d.rs1] + static_cast<uint32_t>(d.imm);
+    case AddrMode::kRs1: return h.x[d.rs1];
+    case AddrMode::kRs1Rs2: return h.x[d.rs1] + h.x[d.rs2];
+    case AddrMode::kRs1Rs3: return h.x[d.rs1] + h.x[d.rs3];
+    case AddrMode::kNone: break;
+  }
+  return 0;
+}
 
 }  // namespace gap8::isa

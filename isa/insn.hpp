@@ -86,6 +86,15 @@ enum class Format : uint8_t {
   kVecImm6Shift,  // rd, rs1, uimm6       as kVecImm6U (a shift amount; printed with 4 bits)
 };
 
+/// How a load or store forms its address (the cluster's arbitration needs it before executing).
+enum class AddrMode : uint8_t {
+  kNone,
+  kRs1Imm,  ///< rs1 + imm (RV32I, p.elw)
+  kRs1,     ///< rs1 (post-increment forms: the access uses the old rs1)
+  kRs1Rs2,  ///< rs1 + rs2 (reg-reg loads)
+  kRs1Rs3,  ///< rs1 + rs3 (reg-reg stores: rs3 sits in the rd field)
+};
+
 struct InsnDef {
   const char* mnemonic;
   uint32_t match;
@@ -107,6 +116,7 @@ struct DecodedInsn {
   uint8_t rd = 0, rs1 = 0, rs2 = 0, rs3 = 0;
   uint8_t len = 4;        ///< 2 for a compressed instruction
   uint8_t timing_class = 0;  ///< owned by the core's timing (sim/core/timing.hpp)
+  AddrMode addr_mode = AddrMode::kNone;
   uint16_t def = 0;       ///< index of the InsnDef in the decoder's table
   uint32_t tags = 0;      ///< copy of the row's tags
 };

@@ -49,6 +49,12 @@ class GuestFault : public SimError {
   explicit GuestFault(const std::string& what) : SimError(ExitCode::kGuestFault, what) {}
 };
 
+/// A guest fault already stamped with the core's name and PC (sim/core/core.cpp).
+class CoreFault : public GuestFault {
+ public:
+  explicit CoreFault(const std::string& what) : GuestFault(what) {}
+};
+
 /// Raised by the memory system for an access no window answers; the core that issued it catches
 /// nothing: the message is completed by the core (PC, core name) before it reaches the user.
 class UnmappedAccess : public GuestFault {

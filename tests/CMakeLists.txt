@@ -22,9 +22,10 @@ function(gap8sim_cli_test name)
   if(DEFINED T_STDOUT_FILE)
     list(APPEND extra "-DEXPECTED_STDOUT=${T_STDOUT_FILE}")
   endif()
+  string(REPLACE ";" "|" args "${T_ARGS}")
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> "-DELF=${T_ELF}" -DEXPECTED_EXIT=${T_EXIT}
-            "-DARGS=${T_ARGS}" ${extra} -P ${RUN_PROGRAM})
+            "-DARGS=${args}" ${extra} -P ${RUN_PROGRAM})
 endfunction()
 
 gap8sim_cli_test(missing_file ELF /nonexistent/program.elf EXIT 66 STDERR "cannot open")
@@ -37,3 +38,27 @@ gap8sim_cli_test(bad_timing ELF "" ARGS --timing;nope=3 EXIT 64 STDERR "unknown 
 gap8sim_cli_test(help ELF "" ARGS --help EXIT 0)
 gap8sim_cli_test(version ELF "" ARGS --version EXIT 0)
 gap8sim_cli_test(list_timing ELF "" ARGS --list-timing EXIT 0)
+
+# ---- GAP8 programs on the simulator: stdout, exit status and diagnostics must match exactly ---------
+# The list is workloads/tests/tests.cmake, shared with the cross build, which reads the same lines.
+if(GAP8SIM_HAVE_WORKLOADS)
+  function(gap8_test name)
+    cmake_parse_arguments(T "" "EXIT;STDERR" "SOURCES;ARGS" ${ARGN})
+    set(extra)
+    if(DEFINED T_STDERR)
+      list(APPEND extra "-DEXPECTED_STDERR=${T_STDERR}")
+    endif()
+    string(REPLACE ";" "|" args "${T_ARGS}")
+    add_test(NAME program.${name}
+      COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim>
+              -DELF=${GAP8SIM_WORKLOADS_DIR}/${GAP8_TEST_DIR}/${name}.elf
+              -DEXPECTED_STDOUT=${CMAKE_SOURCE_DIR}/workloads/${GAP8_TEST_DIR}/${name}.expected
+              -DEXPECTED_EXIT=${T_EXIT} "-DARGS=${args}" ${extra} -P ${RUN_PROGRAM})
+  endfunction()
+  set(GAP8_TEST_DIR tests)
+  include(${CMAKE_SOURCE_DIR}/workloads/tests/tests.cmake)
+  set(GAP8_TEST_DIR demo)
+  gap8_test(hello EXIT 0 SOURCES hello.c)
+  set(GAP8_TEST_DIR bench)
+  gap8_test(fc_compute EXIT 0 SOURCES fc_compute.c)
+endif()

@@ -1,6 +1,8 @@
 # Runs one GAP8 program on gap8sim and checks its stdout, exit status and (optionally) stderr.
 #   cmake -DSIM=gap8sim -DELF=prog.elf -DEXPECTED_STDOUT=file -DEXPECTED_EXIT=n
-#         [-DEXPECTED_STDERR=regex] [-DARGS="--max-cycles;1000"] -P run_program.cmake
+#         [-DEXPECTED_STDERR=regex] [-DARGS="--max-cycles|1000"] -P run_program.cmake
+# ARGS separates the options with '|' (a ';' does not survive add_test).
+string(REPLACE "|" ";" ARGS "${ARGS}")
 execute_process(
   COMMAND ${SIM} ${ARGS} ${ELF}
   OUTPUT_VARIABLE out

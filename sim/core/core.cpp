@@ -27,7 +27,7 @@ void Core::reset(uint32_t pc) {
 }
 
 void Core::fault(const std::string& what) const {
-  throw GuestFault(fmt::format("{} (PC 0x{:08x}, core {})", what, hart_.pc, name_));
+  throw CoreFault(fmt::format("{} (PC 0x{:08x}, core {})", what, hart_.pc, name_));
 }
 
 const isa::DecodedInsn& Core::fetch(uint32_t pc) { return fetch_fast(pc); }
@@ -184,59 +184,119 @@ void Core::hwloop_step(uint32_t pc) {
 }
 
 template <bool kTrace>
-void Core::loop() {
+[[gnu::always_inline]] inline uint32_t Core::step_inline() {
   isa::Hart& h = hart_;
   const TimingParams& t = timing_;
-  while (h.cycle < until_) {
-    const uint32_t pc = h.pc;
-    const isa::DecodedInsn& d = fetch_fast(pc);
-    uint32_t cost = 1;
-    if ((d.reads | d.writes) & (load_rd_mask_ | mul_rd_mask_)) [[unlikely]] {
-      uint32_t s = (d.reads | d.writes) & load_rd_mask_ ? t.load_use_stall : t.mul_result_latency - 1;
-      (((d.reads | d.writes) & load_rd_mask_) ? stats_.load_use : stats_.multicycle) += s;
-      cost += s;
-    }
-    if (redirect_unaligned_) [[unlikely]] {
-      if (d.len == 4) {
-        cost += t.unaligned_target_penalty;
-        stats_.jump += t.unaligned_target_penalty;
-      }
-      redirect_unaligned_ = false;
-    }
-    load_rd_mask_ = 0;
-    mul_rd_mask_ = 0;
-    uint32_t divisor = 0;
-    if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
-      // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
-      uint32_t v = h.x[d.rs2];
-      bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
-      divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
-    }
-    h.npc = pc + d.len;
-    d.exec(h, d);
-    h.x[0] = 0;
-    if (d.timing_class != static_cast<uint8_t>(TimingClass::kSimple)) [[unlikely]] {
-      if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad) && h.mem_size == 4 &&
-          (h.mem_addr & 3) == 0) {
-        // The common case of the load path, kept inline: an aligned word load.
-        ++stats_.loads;
-        load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
-        uint32_t mem = view_.take_stall_cycles();
-        stats_.memory += mem;
-        cost += mem;
-      } else {
-        cost += dynamic_cost(d, pc, divisor);
-      }
-    }
-    prev_writes_ = d.writes;
-    if (h.hwloop_armed) [[unlikely]]
-      hwloop_step(pc);
-    ++stats_.instructions;
-    ++h.instret;
-    h.cycle += cost;
-    if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);
-    h.pc = h.npc;
+  const uint32_t pc = h.pc;
+  const isa::DecodedInsn& d = fetch_fast(pc);
+  uint32_t cost = 1;
+  if ((d.reads | d.writes) & (load_rd_mask_ | mul_rd_mask_)) [[unlikely]] {
+    uint32_t s = (d.reads | d.writes) & load_rd_mask_ ? t.load_use_stall : t.mul_result_latency - 1;
+    (((d.reads | d.writes) & load_rd_mask_) ? stats_.load_use : stats_.multicycle) += s;
+    cost += s;
   }
+  if (redirect_unaligned_) [[unlikely]] {
+    if (d.len == 4) {
+      cost += t.unaligned_target_penalty;
+      stats_.jump += t.unaligned_target_penalty;
+    }
+    redirect_unaligned_ = false;
+  }
+  load_rd_mask_ = 0;
+  mul_rd_mask_ = 0;
+  uint32_t divisor = 0;
+  if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
+    // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
+    uint32_t v = h.x[d.rs2];
+    bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
+    divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
+  }
+  const uint32_t saved_rd = h.x[d.rd];  // restored if a device blocks the instruction
+  h.npc = pc + d.len;
+  d.exec(h, d);
+  h.x[0] = 0;
+  if (d.timing_class != static_cast<uint8_t>(TimingClass::kSimple)) [[unlikely]] {
+    if (blocked_) [[unlikely]] {
+      // An event-unit wait: undo the load, sleep, replay it when woken.
+      blocked_ = false;
+      h.x[d.rd] = saved_rd;
+      h.x[0] = 0;
+      h.npc = pc;
+      state_ = CoreState::kSleeping;
+      until_ = 0;
+      view_.take_stall_cycles();
+      h.cycle += cost;
+      stats_.elw += cost;
+      return cost;
+    }
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad) && h.mem_size == 4 &&
+        (h.mem_addr & 3) == 0) {
+      // The common case of the load path, kept inline: an aligned word load.
+      ++stats_.loads;
+      load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
+      uint32_t mem = view_.take_stall_cycles();
+      stats_.memory += mem;
+      cost += mem;
+    } else {
+      cost += dynamic_cost(d, pc, divisor);
+    }
+  }
+  prev_writes_ = d.writes;
+  if (h.hwloop_armed) [[unlikely]]
+    hwloop_step(pc);
+  ++stats_.instructions;
+  ++h.instret;
+  h.cycle += cost;
+  if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);
+  h.pc = h.npc;
+  return cost;
+}
+
+template <bool kTrace>
+void Core::loop() {
+  while (hart_.cycle < until_) step_inline<kTrace>();
+}
+
+void Core::handle_illegal_csr(const isa::IllegalCsr& e) {
+  const isa::DecodedInsn& d = fetch(hart_.pc);
+  if (!hart_.illegal_traps)
+    fault(fmt::format("illegal instruction 0x{:08x} ({}: CSR 0x{:03x} does not exist or is "
+                      "read-only)",
+                      d.raw, decoder_.disassemble(d, hart_.pc), e.csr));
+  hart_.take_exception(isa::cause::kIllegalInstruction, isa::vector::kIllegal, d.raw);
+  ++hart_.cycle;
+  ++stats_.instructions;
+  hart_.pc = hart_.npc;
+}
+
+uint32_t Core::step() {
+  try {
+    return tracer_ != nullptr ? step_inline<true>() : step_inline<false>();
+  } catch (const isa::IllegalCsr& e) {
+    handle_illegal_csr(e);
+    return 1;
+  } catch (const isa::IllegalInstruction& e) {
+    fault(e.len == 2 ? fmt::format("illegal instruction 0x{:04x}", e.word)
+                     : fmt::format("illegal instruction 0x{:08x}", e.word));
+  } catch (const CoreFault&) {
+    throw;
+  } catch (const GuestFault& e) {
+    fault(e.what());
+  }
+}
+
+void Core::wake(uint64_t cycle) {
+  if (state_ != CoreState::kSleeping) return;
+  state_ = CoreState::kRunning;
+  sleep_until(cycle);
+}
+
+int Core::next_access_bank(uint32_t base, uint32_t size) {
+  const isa::DecodedInsn& d = fetch_fast(hart_.pc);
+  if (!(d.tags & (isa::tag::kLoad | isa::tag::kStore))) return -1;
+  uint32_t addr = isa::effective_address(hart_, d);
+  if (addr - base >= size) return -1;
+  return static_cast<int>((addr >> 2) & 15);
 }
 
 uint64_t Core::run(uint64_t until) {
@@ -250,20 +310,14 @@ uint64_t Core::run(uint64_t until) {
         loop<false>();
       return hart_.cycle;
     } catch (const isa::IllegalCsr& e) {
-      const isa::DecodedInsn& d = fetch(hart_.pc);
-      if (!hart_.illegal_traps)
-        fault(fmt::format("illegal instruction 0x{:08x} ({}: CSR 0x{:03x} does not exist or is "
-                          "read-only)",
-                          d.raw, decoder_.disassemble(d, hart_.pc), e.csr));
-      hart_.take_exception(isa::cause::kIllegalInstruction, isa::vector::kIllegal, d.raw);
-      ++hart_.cycle;
-      ++stats_.instructions;
-      hart_.pc = hart_.npc;
+      handle_illegal_csr(e);
     } catch (const isa::IllegalInstruction& e) {
       fault(e.len == 2 ? fmt::format("illegal instruction 0x{:04x}", e.word)
                        : fmt::format("illegal instruction 0x{:08x}", e.word));
-    } catch (const UnmappedAccess& e) {
-      fault(e.what());
+    } catch (const CoreFault&) {
+      throw;
+    } catch (const GuestFault& e) {
+      fault(e.what());  // an access fault from the memory system or a device: add PC and core
     }
   }
 }

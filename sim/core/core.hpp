@@ -32,10 +32,13 @@ struct CoreStats {
   uint64_t misaligned = 0;      ///< extra accesses of misaligned loads/stores
   uint64_t memory = 0;          ///< latency of memories slower than one cycle (L2, peripherals)
   uint64_t sleep = 0;           ///< cycles spent asleep (wfi, event wait)
+  uint64_t tcdm_conflict = 0;   ///< cycles lost to TCDM bank conflicts (TCDM_CONT)
+  uint64_t elw = 0;             ///< extra cycles of p.elw (not the sleep itself)
   uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0;
 
   uint64_t cycles() const {
-    return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep;
+    return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep +
+           tcdm_conflict + elw;
   }
 };
 
@@ -70,12 +73,34 @@ class Core {
   /// Advances a sleeping core's clock to `cycle`, counting the gap as sleep.
   void sleep_until(uint64_t cycle);
 
+  /// Executes exactly one instruction (the cluster's cycle scheduler drives cores with this).
+  /// Returns its cycles; the core's clock has advanced by them. Same errors as run().
+  uint32_t step();
+
+  /// Called by a device during the current load (an event-unit wait that cannot complete): the
+  /// load is undone, the core sleeps, and it replays the load when woken.
+  void block() { blocked_ = true; }
+  /// Wakes a sleeping core so that it issues again at `cycle` (its clock jumps there; the gap is
+  /// sleep). A core already running is not affected.
+  void wake(uint64_t cycle);
+  /// Adds stall cycles decided outside the core (a lost TCDM arbitration).
+  void stall(uint64_t cycles, uint64_t CoreStats::*bucket) {
+    hart_.cycle += cycles;
+    stats_.*bucket += cycles;
+  }
+  /// The TCDM bank of the data access the next instruction will make, if it is a load or store
+  /// whose address falls in [base, base + size); -1 otherwise. For the cluster's arbitration.
+  int next_access_bank(uint32_t base, uint32_t size);
+
   /// The predecoded instruction at pc (decoding it if needed); throws GuestFault if pc is not in RAM.
   const isa::DecodedInsn& fetch(uint32_t pc);
 
  private:
   template <bool kTrace>
   void loop();
+  template <bool kTrace>
+  uint32_t step_inline();
+  void handle_illegal_csr(const isa::IllegalCsr& e);
   const isa::DecodedInsn& fetch_fast(uint32_t pc);
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
@@ -104,6 +129,7 @@ class Core {
   uint32_t mul_rd_mask_ = 0;    ///< rd of a mul in the previous instruction
   uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
   bool redirect_unaligned_ = false;  ///< previous instruction jumped to a 2-byte aligned target
+  bool blocked_ = false;             ///< set by block() during the current instruction
 };
 
 }  // namespace gap8::sim

@@ -1,0 +1,81 @@
+# gap8sim workloads: bare-metal programs for the GAP8 fabric controller.
+#
+# Stand-alone build (the top-level gap8sim build uses it as an ExternalProject):
+#   cmake -S workloads -B build-wl -DCMAKE_TOOLCHAIN_FILE=$PWD/workloads/cmake/riscv-gap8.cmake
+#   cmake --build build-wl
+#
+# Outputs (in the build tree): demo/hello.elf, bench/fc_compute.elf, tests/*.elf,
+# each with a .lst disassembly next to it, libgap8rt.a, and gap8_tests.tsv, the
+# test manifest: name, ELF path, expected-stdout file, expected exit status
+# (a number, "error" = the simulator must stop with a failure / nonzero status,
+# "timeout" = never exits, needs an instruction limit).
+cmake_minimum_required(VERSION 3.16)
+project(gap8_workloads LANGUAGES C ASM)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  message(FATAL_ERROR "Configure with -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/cmake/riscv-gap8.cmake")
+endif()
+
+set(GAP8_WL_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+if(NOT GAP8_LINKER_SCRIPT)
+  set(GAP8_LINKER_SCRIPT "${GAP8_WL_DIR}/runtime/gap8.ld")
+endif()
+
+set(GAP8_FC_COMPUTE_REPS "" CACHE STRING
+    "Override REPS of bench/fc_compute.c (empty = the default in the source)")
+
+# ---- Runtime library ------------------------------------------------------
+add_library(gap8rt STATIC
+  runtime/crt0.S
+  runtime/gap8_io.c)
+target_include_directories(gap8rt PUBLIC
+  "${GAP8_WL_DIR}/runtime"
+  "${GAP8_WL_DIR}/include")
+
+# ---- Helpers --------------------------------------------------------------
+# gap8_program(name sources...): builds name.elf (+ name.lst) in the current
+# binary directory, linked with crt0, gap8_io and picolibc.
+function(gap8_program name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES
+    SUFFIX ".elf"
+    LINK_DEPENDS "${GAP8_LINKER_SCRIPT}")
+  # whole-archive: crt0's _start/vectors and the stdout/_exit symbols that
+  # picolibc references must be linked even though nothing before libc asks.
+  target_link_libraries(${name} PRIVATE
+    "-Wl,--whole-archive" gap8rt "-Wl,--no-whole-archive")
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND "${CMAKE_COMMAND}"
+            "-DOBJDUMP=${CMAKE_OBJDUMP}"
+            "-DELF=$<TARGET_FILE:${name}>"
+            "-DLST=$<TARGET_FILE_DIR:${name}>/${name}.lst"
+            -P "${GAP8_WL_DIR}/cmake/objdump_lst.cmake"
+    BYPRODUCTS "${CMAKE_CURRENT_BINARY_DIR}/${name}.lst"
+    COMMENT "Disassembling ${name}.elf -> ${name}.lst"
+    VERBATIM)
+endfunction()
+
+set(GAP8_TEST_MANIFEST "${CMAKE_BINARY_DIR}/gap8_tests.tsv")
+file(WRITE "${GAP8_TEST_MANIFEST}" "# name\telf\texpected_stdout\texpected_exit\n")
+
+# gap8_test(name EXIT <n|error|timeout> SOURCES src...)
+# Builds the program and records it in gap8_tests.tsv; the expected stdout is
+# <dir of the first source>/<name>.expected.
+function(gap8_test name)
+  cmake_parse_arguments(T "" "EXIT;STDERR" "SOURCES;ARGS" ${ARGN})  # STDERR/ARGS: for the simulator's ctest
+  if(NOT DEFINED T_EXIT OR NOT T_SOURCES)
+    message(FATAL_ERROR "gap8_test(${name}): EXIT and SOURCES are required")
+  endif()
+  gap8_program(${name} ${T_SOURCES})
+  set(expected "${CMAKE_CURRENT_SOURCE_DIR}/${name}.expected")
+  if(NOT EXISTS "${expected}")
+    message(FATAL_ERROR "gap8_test(${name}): missing ${expected}")
+  endif()
+  file(APPEND "${GAP8_TEST_MANIFEST}"
+       "${name}\t${CMAKE_CURRENT_BINARY_DIR}/${name}.elf\t${expected}\t${T_EXIT}\n")
+endfunction()
+
+# ---- Programs -------------------------------------------------------------
+add_subdirectory(demo)
+add_subdirectory(bench)
+add_subdirectory(tests)

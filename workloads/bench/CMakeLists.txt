@@ -1,0 +1,8 @@
+if(GAP8_FC_COMPUTE_REPS)
+  # fc_compute.expected holds the checksum for the default REPS only, so an
+  # overridden build is not listed in the test manifest.
+  gap8_program(fc_compute fc_compute.c)
+  target_compile_definitions(fc_compute PRIVATE REPS=${GAP8_FC_COMPUTE_REPS})
+else()
+  gap8_test(fc_compute EXIT 0 SOURCES fc_compute.c)
+endif()

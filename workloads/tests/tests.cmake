@@ -1,0 +1,18 @@
+# Test programs: name, expected exit status, sources.  The expected stdout of
+# each is tests/<name>.expected (exact bytes; empty file = no output).
+# EXIT is the exit status gap8sim must end with (70: guest fault, 124: cycle
+# limit; see README.md), STDERR a regular expression its diagnostics must
+# match, ARGS extra gap8sim options.
+gap8_test(printf_test      EXIT 0       SOURCES printf_test.c)
+gap8_test(exit_status      EXIT 3       SOURCES exit_status.c)
+gap8_test(rv32im_selftest  EXIT 0       SOURCES rv32im_selftest.c)
+gap8_test(compressed_test  EXIT 0       SOURCES compressed_test.S)
+gap8_test(trap_test        EXIT 0       SOURCES trap_test.S)
+gap8_test(csr_test         EXIT 0       SOURCES csr_test.c)
+gap8_test(store_to_code    EXIT 5       SOURCES store_to_code.c)
+gap8_test(unmapped_access  EXIT 70 SOURCES unmapped_access.c
+          STDERR "load of 4 bytes at unmapped address 0x30000000 \\(PC 0x1c[0-9a-f]+, core FC\\)")
+gap8_test(illegal_insn     EXIT 70 SOURCES illegal_insn.S
+          STDERR "illegal instruction 0x0000 \\(PC 0x1c[0-9a-f]+, core FC\\)")
+gap8_test(runaway          EXIT 124 SOURCES runaway.S ARGS --max-cycles 100000
+          STDERR "cycle limit reached: 100000 FC cycles")
