@@ -51,12 +51,16 @@ void extract_extension_operands(Format f, uint32_t w, uint32_t tags, DecodedInsn
   switch (f) {
     case kLoadPostImm: d.imm = imm_i(w); reads = reg_bit(d.rs1); break;
     case kLoadRR:
-    case kLoadRRPost: reads = reg_bit(d.rs1) | reg_bit(d.rs2); break;
+    case kLoadRRPost:
+      reads = reg_bit(d.rs1) | reg_bit(d.rs2);
+      if (f == kLoadRR) d.addr_mode = AddrMode::kRs1Rs2;  // the post forms access rs1 (the default)
+      break;
     case kStorePostImm: d.imm = imm_s(w); reads = reg_bit(d.rs1) | reg_bit(d.rs2); break;
     case kStoreRR:
     case kStoreRRPost:
       d.rs3 = d.rd;
       reads = reg_bit(d.rs1) | reg_bit(d.rs2) | reg_bit(d.rs3);
+      if (f == kStoreRR) d.addr_mode = AddrMode::kRs1Rs3;
       break;
     case kRUimm5: d.imm = static_cast<int32_t>(bits(w, 24, 20)); reads = reg_bit(d.rs1); break;
     case kBitImm:
