@@ -124,13 +124,14 @@ class CoreHarness {
   static constexpr uint32_t kData = kBase + 0x8000;  ///< a data area far from the code
   static constexpr uint32_t kHartId = 0x400;         ///< the FC: cluster 32, core 0
 
-  explicit CoreHarness(sim::TimingParams timing = {})
+  /// `latency`: cycles per data access to the RAM (1 = single cycle, as the FC's TCDM).
+  explicit CoreHarness(sim::TimingParams timing = {}, uint32_t latency = 1)
       : timing_(timing),
         ram_("code+data", kSize),
         cache_(ram_),
         view_("test"),
         core_(nullptr) {
-    view_.map_ram(kBase, kSize, ram_, 0, 1, "code+data");
+    view_.map_ram(kBase, kSize, ram_, 0, latency, "code+data");
     core_ = std::make_unique<sim::Core>("FC", kHartId, view_, isa::Decoder::gap8(), timing_);
   }
 
