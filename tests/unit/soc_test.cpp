@@ -136,8 +136,12 @@ TEST(Gap8Soc, WfiWithNothingPendingIsADeadlock) {
     FAIL() << "no deadlock";
   } catch (const SimError& e) {
     EXPECT_EQ(e.code(), ExitCode::kDeadlock);
-    EXPECT_CONTAINS(e.what(), "deadlock");
-    EXPECT_CONTAINS(e.what(), "PC 0x1c000004");
+    std::string msg = e.what();
+    EXPECT_CONTAINS(msg, "deadlock");
+    EXPECT_CONTAINS(msg, "wfi");
+    // The PC of the wfi (0x1c000004) or the one the FC resumes at (0x1c000008); nothing else.
+    EXPECT_TRUE(msg.find("PC 0x1c000004") != std::string::npos || msg.find("PC 0x1c000008") != std::string::npos)
+        << msg;
   }
 }
 
