@@ -41,6 +41,10 @@ configure_file(sim/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/vers
 # The simulator library. Each folder is one part of the chip: isa/ the instruction set, memory/ the
 # memory system, sim/core the RI5CY core, sim/soc the SoC around it.
 add_library(libgap8sim STATIC
+  cluster/cluster.cpp
+  cluster/cluster_ctrl.cpp
+  cluster/event_unit.cpp
+  cluster/tcdm_interconnect.cpp
   isa/decoder.cpp
   isa/formats.cpp
   isa/hart.cpp
@@ -76,7 +80,7 @@ target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_o
 # Installation: the library, its headers and a CMake package (find_package(gap8sim)).
 install(TARGETS libgap8sim EXPORT gap8simTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gap8sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir isa memory sim sim/core sim/soc)
+foreach(dir isa memory sim sim/core sim/soc cluster)
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/${dir})
 endforeach()

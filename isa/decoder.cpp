@@ -119,8 +119,10 @@ std::vector<Overlap> Decoder::unintended_overlaps() const {
         if ((a.match & common) != (b.match & common)) continue;  // disjoint
         bool same_table = table_of_[bucket[i]] == table_of_[bucket[j]];
         // An alias that repeats a row of an earlier table word for word is never decoded as itself.
+        // Inside one table, an alias row (p.clipi for p.clip, ...) that repeats another row word for
+        // word is also declared: the earlier row decodes, the alias only names the word.
         bool alias = (a.tags & tag::kAlias) || (b.tags & tag::kAlias);
-        if (alias && !same_table && a.mask == b.mask && a.match == b.match) continue;
+        if (alias && a.mask == b.mask && a.match == b.match) continue;
         // A declared special case inside its own table: the more specific row is a subset.
         const InsnDef& specific = std::popcount(a.mask) >= std::popcount(b.mask) ? a : b;
         const InsnDef& general = &specific == &a ? b : a;

@@ -103,8 +103,8 @@ void print_operands(Format f, const DecodedInsn& d, uint32_t pc, std::string& ou
   switch (f) {
     case Format::kR: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), r(d.rs2)); break;
     case Format::kR1: out += fmt::format("{},{}", r(d.rd), r(d.rs1)); break;
-    case Format::kI:
-    case Format::kIShift: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), d.imm); break;
+    case Format::kI: out += fmt::format("{},{},{}", r(d.rd), r(d.rs1), d.imm); break;
+    case Format::kIShift: out += fmt::format("{},{},0x{:x}", r(d.rd), r(d.rs1), d.imm); break;
     case Format::kLoad:
     case Format::kJalr: out += fmt::format("{},{}({})", r(d.rd), d.imm, r(d.rs1)); break;
     case Format::kStore: out += fmt::format("{},{}({})", r(d.rs2), d.imm, r(d.rs1)); break;

@@ -72,6 +72,9 @@ class Hart {
   uint64_t cycle = 0;
   uint64_t instret = 0;
 
+  /// pv.vitop.max/sel hidden flags (Xgap8): bit 0 = vf0 (lane 1), bit 1 = vf1 (lane 0).
+  uint8_t vitop_flags = 0;
+
   HwLoop hwloop[2];
   bool hwloop_armed = false;  ///< a loop with count > 0 exists: the core checks loop ends
 

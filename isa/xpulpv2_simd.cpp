@@ -13,10 +13,8 @@
 // - Xgap8 div2/div4 forms (add, sub, subrotmj, cplxmul): the exact (not lane-wrapped) sum or
 //   product sum is shifted arithmetically, then truncated to the lane, as gvsoc computes them in int.
 // - pv.cplxmul.sc.s / .sci.s: the .sc/.sci rule, i.e. b = {s, s} with s = rs2[15:0] or Imm6.
-// - pv.vitop.max/sel: the hidden flags vf0/vf1 live per hart in this file (Hart has no field for
-//   them yet); they start at 0.
+// - pv.vitop.max/sel: the hidden flags vf0/vf1 are Hart::vitop_flags; they start at 0.
 #include <cstdlib>
-#include <unordered_map>
 
 #include "isa/bits.hpp"
 #include "isa/xpulpv2_sem.hpp"
@@ -153,11 +151,6 @@ void subrotmj(H& h, const D& d) {
   h.x[d.rd] = (re & 0xFFFF) | (im << 16);
 }
 
-/// vitop hidden flags, bit 0 = vf0 (lane 1), bit 1 = vf1 (lane 0).
-std::unordered_map<const H*, uint8_t>& vitop_flags() {
-  static std::unordered_map<const H*, uint8_t> flags;
-  return flags;
-}
 
 }  // namespace
 
@@ -301,13 +294,12 @@ void pv_sub_b_div4(H& h, const D& d) { h.x[d.rd] = map_lanes<AddDiv<-1, 2>, 8>(h
 void pv_vitop_max(H& h, const D& d) {
   const uint32_t x = h.x[d.rs1], y = h.x[d.rs2];
   const bool vf0 = slane<16>(x, 1) <= slane<16>(y, 1), vf1 = slane<16>(x, 0) <= slane<16>(y, 0);
-  vitop_flags()[&h] = static_cast<uint8_t>((vf0 ? 1 : 0) | (vf1 ? 2 : 0));
+  h.vitop_flags = static_cast<uint8_t>((vf0 ? 1 : 0) | (vf1 ? 2 : 0));
   h.x[d.rd] = map_lanes<Max, 16>(x, y);
 }
 void pv_vitop_sel(H& h, const D& d) {
   const uint32_t x = h.x[d.rs1], y = h.x[d.rs2];
-  auto it = vitop_flags().find(&h);
-  const uint8_t f = it == vitop_flags().end() ? 0 : it->second;
+  const uint8_t f = h.vitop_flags;
   const uint32_t vf0 = f & 1, vf1 = (f >> 1) & 1;
   const uint32_t hi = ((lane<16>(vf0 ? y : x, 1) << 1) | vf0) & 0xFFFF;
   const uint32_t lo = ((lane<16>(vf1 ? y : x, 0) << 1) | vf1) & 0xFFFF;

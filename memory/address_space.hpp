@@ -74,7 +74,7 @@ class AddressSpace {
   T load(uint32_t addr) {
     const Window* w = chunks_[addr >> kChunkBits];
     uint32_t off = addr - w->base;
-    if (w->host != nullptr && off <= w->size - sizeof(T)) [[likely]] {
+    if (w->host != nullptr && uint64_t{off} + sizeof(T) <= w->size) [[likely]] {
       T v;
       std::memcpy(&v, w->host + off, sizeof(T));
       stall_ += w->latency - 1;
@@ -87,7 +87,7 @@ class AddressSpace {
   void store(uint32_t addr, T value) {
     const Window* w = chunks_[addr >> kChunkBits];
     uint32_t off = addr - w->base;
-    if (w->host != nullptr && off <= w->size - sizeof(T)) [[likely]] {
+    if (w->host != nullptr && uint64_t{off} + sizeof(T) <= w->size) [[likely]] {
       std::memcpy(w->host + off, &value, sizeof(T));
       w->ram->note_store(w->ram_offset + off, sizeof(T));
       stall_ += w->latency - 1;

@@ -74,7 +74,7 @@ LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view) {
     bad(path, "ELF class is not ELF32 (GAP8 runs 32-bit RISC-V programs)");
   if (eh.e_ident[EI_DATA] != ELFDATA2LSB) bad(path, "ELF is not little-endian");
   if (eh.e_machine != EM_RISCV)
-    bad(path, fmt::format("ELF machine is {} , not RISC-V ({})", eh.e_machine, EM_RISCV));
+    bad(path, fmt::format("ELF machine is {}, not RISC-V ({})", eh.e_machine, EM_RISCV));
   if (eh.e_type != ET_EXEC) bad(path, "ELF is not an executable (ET_EXEC)");
 
   LoadedProgram prog;

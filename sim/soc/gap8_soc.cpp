@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "isa/decoder.hpp"
@@ -14,27 +15,60 @@ void write_to_stdout(std::string_view s) {
   std::fwrite(s.data(), 1, s.size(), stdout);
   std::fflush(stdout);
 }
+uint64_t period_ps(double mhz) {
+  if (!(mhz > 0)) throw std::invalid_argument("clock frequencies must be positive");
+  return static_cast<uint64_t>(std::llround(1e6 / mhz));
+}
 }  // namespace
 
 Gap8Soc::Gap8Soc(SocConfig config)
     : config_(std::move(config)),
+      fc_period_ps_(period_ps(config_.fc_mhz)),
+      cl_period_ps_(period_ps(config_.cl_mhz)),
       stdout_(config_.stdout_sink ? config_.stdout_sink : StdoutDevice::Sink(write_to_stdout)),
-      apb_soc_ctrl_([this](uint32_t status) { on_exit(status); }) {
-  for (memory::Ram* r : {&l2_, &fc_tcdm_, &rom_, &cluster_tcdm_})
+      apb_soc_ctrl_([this](uint32_t status) { on_exit(status); }),
+      fc_eu_("FC event unit", 1, 0, config_.cluster.wakeup_latency) {
+  for (memory::Ram* r : {&l2_, &fc_tcdm_, &rom_})
     code_caches_.push_back(std::make_unique<sim::DecodeCache>(*r));
 
   const MemoryLatency& lat = config_.latency;
+  const isa::Decoder& decoder = isa::Decoder::gap8();
+  cluster_ = std::make_unique<cluster::Cluster>(config_.cluster, decoder, config_.timing);
+
+  // The FC's view: its TCDM and event unit at their addresses and in the 0x0 alias, the SoC, and
+  // the cluster over the SoC-to-cluster bus.
   fc_view_.map_ram(kFcTcdmAlias, kFcTcdmSize, fc_tcdm_, 0, lat.fc_tcdm, "FC TCDM (alias)");
   fc_view_.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, lat.fc_tcdm, "FC TCDM");
+  fc_view_.map_device(kFcEuDemuxAlias, kFcEuDemuxSize, fc_eu_, lat.fc_eu, "FC event unit (demux)");
+  fc_view_.map_device(kFcEuDemux, kFcEuDemuxSize, fc_eu_, lat.fc_eu, "FC event unit (demux)");
+  fc_view_.map_device(kFcEuGlobal, kFcEuGlobalSize, fc_eu_.global_view(), lat.fc_eu, "FC event unit");
   fc_view_.map_ram(kL2Base, kL2Size, l2_, 0, lat.fc_l2, "L2");
   fc_view_.map_ram(kRomBase, kRomSize, rom_, 0, lat.fc_rom, "ROM");
-  fc_view_.map_ram(kClusterTcdmBase, kClusterTcdmSize, cluster_tcdm_, 0, lat.fc_l1, "cluster TCDM");
   fc_view_.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.fc_periph, "APB SoC control");
   fc_view_.map_device(kStdoutBase, kStdoutSize, stdout_, lat.fc_periph, "stdout");
+  cluster_->map_into_external(fc_view_, lat.fc_l1);
   fc_view_.set_initiator({0, kFcHartId});
 
-  fc_ = std::make_unique<sim::Core>("FC", kFcHartId, fc_view_, isa::Decoder::gap8(), config_.timing);
+  // Each cluster core's view gets the SoC side.
+  for (unsigned c = 0; c < cluster_->cores(); ++c) {
+    memory::AddressSpace& v = cluster_->view(c);
+    v.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, lat.cl_soc, "FC TCDM");
+    v.map_device(kFcEuGlobal, kFcEuGlobalSize, fc_eu_.global_view(), lat.cl_soc, "FC event unit");
+    v.map_ram(kL2Base, kL2Size, l2_, 0, lat.cl_l2, "L2");
+    v.map_ram(kRomBase, kRomSize, rom_, 0, lat.cl_soc, "ROM");
+    v.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.cl_soc, "APB SoC control");
+    v.map_device(kStdoutBase, kStdoutSize, stdout_, lat.cl_soc, "stdout");
+    cluster_->core(c).hart().illegal_traps = config_.illegal_traps;
+  }
+
+  fc_ = std::make_unique<sim::Core>("FC", kFcHartId, fc_view_, decoder, config_.timing);
   fc_->hart().illegal_traps = config_.illegal_traps;
+  fc_eu_.attach({fc_.get()});
+
+  // Clock-domain crossings: the FC's clock in cluster cycles and back.
+  cluster_->set_external_clock([this] { return fc_ps() / cl_period_ps_; });
+  cluster_->set_on_activity([this] { fc_->request_stop(); });
+  fc_eu_.set_external_clock([this] { return (cl_ps() + fc_period_ps_ - 1) / fc_period_ps_; });
 }
 
 Gap8Soc::~Gap8Soc() { stdout_.flush(); }
@@ -45,40 +79,68 @@ const sim::LoadedProgram& Gap8Soc::load(const std::string& elf_path) {
   return program_;
 }
 
-void Gap8Soc::set_tracer(sim::Tracer* t) { fc_->set_tracer(t); }
+void Gap8Soc::set_tracer(sim::Tracer* t) {
+  fc_->set_tracer(t);
+  cluster_->set_tracer(t);
+}
 
 void Gap8Soc::on_exit(uint32_t status) {
   exited_ = true;
   exit_status_ = status;
   fc_->request_stop();
+  cluster_->stop();
 }
 
-RunResult Gap8Soc::run(uint64_t max_cycles) {
+void Gap8Soc::deadlock() const {
+  std::string cores = fmt::format("FC: asleep at PC 0x{:08x}, {}", fc_->hart().pc,
+                                  fc_eu_.waiting(0) ? fc_eu_.describe_wait(0) : "in wfi");
+  for (unsigned c = 0; c < cluster_->cores(); ++c) cores += "; " + cluster_->describe(c);
+  throw SimError(ExitCode::kDeadlock,
+                 fmt::format("deadlock: every core is asleep and nothing is pending ({})", cores));
+}
+
+RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
   sim::Core& fc = *fc_;
-  while (!exited_ && fc.cycle() < max_cycles) {
-    fc.run(max_cycles);
-    if (exited_) break;
-    switch (fc.state()) {
-      case sim::CoreState::kHalted:
-        throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core FC and no debugger is attached",
-                                     fc.hart().pc));
-      case sim::CoreState::kSleeping:
-        // Nothing in today's SoC can wake a core (no timer, event unit or DMA yet), so a sleeping
-        // FC is a deadlock.
-        throw SimError(ExitCode::kDeadlock,
-                       fmt::format("deadlock: every core is asleep and nothing is pending (FC in wfi "
-                                   "at PC 0x{:08x}, cycle {})",
-                                   fc.hart().pc - 4 /* wfi has no compressed form */, fc.cycle()));
-      default: break;
+  cluster::Cluster& cl = *cluster_;
+  const uint64_t limit_ps =
+      max_fc_cycles > UINT64_MAX / fc_period_ps_ ? UINT64_MAX : max_fc_cycles * fc_period_ps_;
+  const uint64_t q = config_.sync_quantum_ps;
+  bool limit = false;
+  while (!exited_) {
+    bool fc_active = fc.state() == sim::CoreState::kRunning;
+    if (fc.state() == sim::CoreState::kHalted)
+      throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core FC and no debugger is attached",
+                                   fc.hart().pc));
+    uint64_t cl_next = cl.next_ready();
+    bool cl_active = cl_next != UINT64_MAX;
+    if (!fc_active && !cl_active) deadlock();
+    uint64_t t_fc = fc_ps();
+    uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_next * cl_period_ps_) : UINT64_MAX;
+    if (std::min(fc_active ? t_fc : UINT64_MAX, t_cl) >= limit_ps) {
+      limit = true;
+      break;
+    }
+    if (fc_active && (!cl_active || t_fc <= t_cl)) {
+      uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
+      fc.run((target + fc_period_ps_ - 1) / fc_period_ps_);
+    } else {
+      uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
+      cl.run_until((target + cl_period_ps_ - 1) / cl_period_ps_);
     }
   }
   stdout_.flush();
+  // Report the domains' clocks at the end of the run, sleeping ones included.
+  uint64_t end_ps = std::max(fc_ps(), cl_ps());
+  fc.sleep_until(end_ps / fc_period_ps_);
   RunResult r;
-  r.reason = exited_ ? StopReason::kExit : StopReason::kCycleLimit;
+  r.reason = limit ? StopReason::kCycleLimit : StopReason::kExit;
   r.exit_status = exit_status_;
   r.fc_cycles = fc.cycle();
-  r.instructions = fc.stats().instructions;
-  r.simulated_us = static_cast<double>(r.fc_cycles) / config_.fc_mhz;
+  r.cluster_cycles = cl.now();
+  r.fc_instructions = fc.stats().instructions;
+  for (unsigned c = 0; c < cl.cores(); ++c) r.cluster_instructions += cl.core(c).stats().instructions;
+  r.instructions = r.fc_instructions + r.cluster_instructions;
+  r.simulated_us = static_cast<double>(end_ps) / 1e6;
   return r;
 }
 

@@ -1,8 +1,14 @@
-// The GAP8 SoC as gap8sim models it today: memories, the fabric controller, the peripherals that a
-// program needs to print and exit, and the run loop that ends a simulation for the right reason.
+// The GAP8 SoC as gap8sim models it: memories, the fabric controller and its event unit, the
+// 8-core cluster, the peripherals, and the run loop that advances the two clock domains and ends a
+// simulation for the right reason.
 //
 // This is the library's entry point: construct with a SocConfig, load() an ELF, run(). It throws
 // SimError subclasses for everything that is not a normal end (see sim/error.hpp).
+//
+// Two clock domains (FC and cluster) share one simulated time in picoseconds. The domain that is
+// behind runs next, for at most sync_quantum_ps beyond the other, so that one domain sees the
+// other's stores and events at most one quantum late; a domain that sleeps costs nothing and is
+// woken at the exact time of the event that wakes it.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "cluster/cluster.hpp"
+#include "cluster/event_unit.hpp"
 #include "memory/address_space.hpp"
 #include "memory/ram.hpp"
 #include "sim/core/core.hpp"
@@ -25,7 +33,10 @@ namespace gap8::soc {
 struct SocConfig {
   sim::TimingParams timing;
   MemoryLatency latency;
-  double fc_mhz = 50.0;   ///< FC clock, for simulated time (PULP-Dronet's 50/100 MHz point)
+  cluster::ClusterConfig cluster;
+  double fc_mhz = 50.0;   ///< FC clock (PULP-Dronet's 50/100 MHz operating point)
+  double cl_mhz = 100.0;  ///< cluster clock
+  uint64_t sync_quantum_ps = 1'000'000;  ///< 1 us: how far one domain may run ahead of the other
   bool illegal_traps = false;
   StdoutDevice::Sink stdout_sink;  ///< where program output goes; default: the process's stdout
 };
@@ -36,7 +47,10 @@ struct RunResult {
   StopReason reason = StopReason::kExit;
   uint32_t exit_status = 0;
   uint64_t fc_cycles = 0;
-  uint64_t instructions = 0;
+  uint64_t cluster_cycles = 0;
+  uint64_t instructions = 0;          ///< all cores
+  uint64_t fc_instructions = 0;
+  uint64_t cluster_instructions = 0;
   double simulated_us = 0;
 };
 
@@ -49,12 +63,14 @@ class Gap8Soc {
 
   /// Loads the program and resets the FC at its entry point.
   const sim::LoadedProgram& load(const std::string& elf_path);
-  /// Runs until the program exits or the FC reaches max_cycles. Throws GuestFault (bad
-  /// instruction or access, ebreak with no debugger) and SimError kDeadlock.
-  RunResult run(uint64_t max_cycles);
+  /// Runs until the program exits or simulated time reaches max_fc_cycles FC clock periods. Throws
+  /// GuestFault (bad instruction or access, ebreak with no debugger) and SimError kDeadlock.
+  RunResult run(uint64_t max_fc_cycles);
 
   sim::Core& fc() { return *fc_; }
   memory::AddressSpace& fc_view() { return fc_view_; }
+  cluster::Cluster& cluster() { return *cluster_; }
+  cluster::EventUnit& fc_event_unit() { return fc_eu_; }
   const sim::LoadedProgram& program() const { return program_; }
   const SocConfig& config() const { return config_; }
   memory::Ram& l2() { return l2_; }
@@ -63,17 +79,24 @@ class Gap8Soc {
 
  private:
   void on_exit(uint32_t status);
+  void map_soc_side(memory::AddressSpace& view, uint32_t l2_latency, uint32_t other_latency);
+  uint64_t fc_ps() const { return fc_->cycle() * fc_period_ps_; }
+  uint64_t cl_ps() const { return cluster_->now() * cl_period_ps_; }
+  [[noreturn]] void deadlock() const;
 
   SocConfig config_;
+  uint64_t fc_period_ps_;
+  uint64_t cl_period_ps_;
   memory::Ram l2_{"L2", kL2Size};
   memory::Ram fc_tcdm_{"FC TCDM", kFcTcdmSize};
   memory::Ram rom_{"ROM", kRomSize};
-  memory::Ram cluster_tcdm_{"cluster TCDM", kClusterTcdmSize};
   std::vector<std::unique_ptr<sim::DecodeCache>> code_caches_;
   StdoutDevice stdout_;
   ApbSocCtrl apb_soc_ctrl_;
+  cluster::EventUnit fc_eu_;
   memory::AddressSpace fc_view_{"FC"};
   std::unique_ptr<sim::Core> fc_;
+  std::unique_ptr<cluster::Cluster> cluster_;
   sim::LoadedProgram program_;
   bool exited_ = false;
   uint32_t exit_status_ = 0;

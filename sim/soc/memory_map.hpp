@@ -32,6 +32,14 @@ struct MemoryLatency {
   uint32_t fc_rom = 8;      ///< FC -> ROM: taken as L2 [M, U]
   uint32_t fc_l1 = 8;       ///< FC -> cluster TCDM over the SoC-to-cluster bus [U], taken as L2
   uint32_t fc_periph = 1;   ///< FC -> SoC peripherals (APB) [U]
+  uint32_t fc_eu = 1;       ///< FC -> its event unit and FC peripherals [U]
+  /// Cluster core -> L2: about 2 + 9 + 8 = 19 cycles (cluster_ico/AXI/L2 hops in gvsoc) [M, U].
+  uint32_t cl_l2 = 19;
+  uint32_t cl_soc = 19;     ///< cluster core -> SoC peripherals, FC TCDM, ROM: taken as L2 [U]
 };
+
+/// FC event unit: demux view at 0x00204000 (FC view) / 0x1B204000, global view at 0x1B200800.
+inline constexpr uint32_t kFcEuDemux = 0x1B204000, kFcEuDemuxAlias = 0x00204000, kFcEuDemuxSize = 0x400;
+inline constexpr uint32_t kFcEuGlobal = 0x1B200800, kFcEuGlobalSize = 0x800;
 
 }  // namespace gap8::soc

@@ -130,18 +130,8 @@ TEST(XpulpTable, SubsetRowsAreTheEightSpecialCases) {
 // (p.clipi = p.clip, p.addni = p.addn, ...) duplicate a row of the same table word for word; the
 // decoder does not exempt those yet, so they are filtered here, and counted.
 TEST(XpulpTable, NoUnintendedOverlaps) {
-  size_t same_table_aliases = 0;
-  for (const Overlap& o : Decoder::gap8().unintended_overlaps()) {
-    bool dup = o.a->match == o.b->match && o.a->mask == o.b->mask &&
-               ((o.a->tags | o.b->tags) & tag::kAlias) && o.a->exec == o.b->exec;
-    if (dup) {
-      ++same_table_aliases;
-      continue;
-    }
-    ADD_FAILURE() << o.a->mnemonic << " overlaps " << o.b->mnemonic << " at 0x" << std::hex
-                  << o.example;
-  }
-  EXPECT_EQ(same_table_aliases, 15u);
+  for (const Overlap& o : Decoder::gap8().unintended_overlaps())
+    ADD_FAILURE() << o.a->mnemonic << " overlaps " << o.b->mnemonic << " at 0x" << std::hex << o.example;
 }
 
 TEST(XpulpTable, DisassemblesEveryReferenceLineAsGap8Objdump) {

@@ -1,0 +1,164 @@
+#include "cluster/cluster.hpp"
+
+#include <fmt/format.h>
+
+#include <bit>
+
+#include "sim/error.hpp"
+
+namespace gap8::cluster {
+
+uint32_t IcacheCtrl::read(uint32_t offset, unsigned size, const memory::Initiator&) {
+  if (offset == 0x00 && size == 4) return enable_;
+  throw GuestFault(fmt::format("load at cluster icache control offset 0x{:03x}: register not modelled", offset));
+}
+
+void IcacheCtrl::write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator&) {
+  if (size == 4 && offset == 0x00) {
+    enable_ = value;
+    return;
+  }
+  if (size == 4 && offset == 0x04) return;  // FLUSH: the decode cache is always coherent
+  throw GuestFault(fmt::format("store at cluster icache control offset 0x{:03x}: register not modelled", offset));
+}
+
+Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const sim::TimingParams& timing)
+    : config_(config),
+      eu_("cluster event unit", config.cores, 1, config.wakeup_latency),
+      ctrl_([this](unsigned c, uint32_t pc) { start_core(c, pc); }),
+      xbar_(config.cores) {
+  if (config.cores == 0 || config.cores > ClusterCtrl::kCores)
+    throw std::invalid_argument("a GAP8 cluster has 1 to 8 cores");
+  std::vector<sim::Core*> raw;
+  for (unsigned c = 0; c < config.cores; ++c) {
+    auto v = std::make_unique<memory::AddressSpace>(fmt::format("CL{}", c));
+    uint32_t hartid = (kClusterId << 5) | c;
+    v->set_initiator({static_cast<int>(c) + 1, hartid});
+    // The core's own view of the cluster: L1 at its address and at 0x0, the test-and-set alias,
+    // the peripherals at their address and at 0x00200000, and its demux window.
+    for (uint32_t base : {kTcdmBase, kTcdmAlias}) {
+      v->map_ram(base, kTcdmSize, tcdm_, 0, config.tcdm_latency, base ? "L1" : "L1 (alias)");
+      v->map_device(base + kTasOffset, kTcdmSize, tas_, config.tcdm_latency, "L1 test-and-set");
+    }
+    for (uint32_t base : {kPeriphBase, kPeriphAlias}) {
+      v->map_device(base + kCtrlOffset, kCtrlSize, ctrl_, config.periph_latency, "cluster control");
+      v->map_device(base + kEuGlobalOffset, kEuGlobalSize, eu_.global_view(), config.periph_latency,
+                    "event unit");
+      v->map_device(base + kIcacheCtrlOffset, kIcacheCtrlSize, icache_ctrl_, config.periph_latency,
+                    "icache control");
+      v->map_device(base + kDemuxOffset, kEuDemuxSize, eu_, config.periph_latency, "event unit (demux)");
+    }
+    cores_.push_back(std::make_unique<sim::Core>(fmt::format("CL{}", c), hartid, *v, decoder, timing));
+    raw.push_back(cores_.back().get());
+    views_.push_back(std::move(v));
+  }
+  eu_.attach(raw);
+  eu_.set_external_clock([this] {
+    if (on_activity_) on_activity_();
+    return external_now();
+  });
+}
+
+void Cluster::map_into_external(memory::AddressSpace& view, uint32_t latency) {
+  view.map_ram(kTcdmBase, kTcdmSize, tcdm_, 0, latency, "cluster L1");
+  view.map_device(kTcdmBase + kTasOffset, kTcdmSize, tas_, latency, "cluster L1 test-and-set");
+  view.map_device(kPeriphBase + kCtrlOffset, kCtrlSize, ctrl_, latency, "cluster control");
+  view.map_device(kPeriphBase + kEuGlobalOffset, kEuGlobalSize, eu_.global_view(), latency,
+                  "cluster event unit");
+  view.map_device(kPeriphBase + kIcacheCtrlOffset, kIcacheCtrlSize, icache_ctrl_, latency,
+                  "cluster icache control");
+}
+
+uint64_t Cluster::external_now() const { return external_now_ ? std::max(now_, external_now_()) : now_; }
+
+void Cluster::start_core(unsigned c, uint32_t pc) {
+  sim::Core& core = *cores_[c];
+  core.reset(pc);
+  core.sleep_until(external_now());  // the core was off until now; counted as sleep (clock-gated)
+  if (on_activity_) on_activity_();
+}
+
+void Cluster::set_tracer(sim::Tracer* t) {
+  for (auto& c : cores_) c->set_tracer(t);
+}
+
+bool Cluster::any_running() const {
+  for (const auto& c : cores_)
+    if (c->state() == sim::CoreState::kRunning) return true;
+  return false;
+}
+
+uint64_t Cluster::next_ready() const {
+  uint64_t t = UINT64_MAX;
+  for (const auto& c : cores_)
+    if (c->state() == sim::CoreState::kRunning) t = std::min(t, std::max(c->cycle(), now_));
+  return t;
+}
+
+std::string Cluster::describe(unsigned i) const {
+  const sim::Core& c = *cores_[i];
+  const char* state = "off";
+  switch (c.state()) {
+    case sim::CoreState::kRunning: state = "running"; break;
+    case sim::CoreState::kSleeping: state = "asleep"; break;
+    case sim::CoreState::kHalted: state = "halted"; break;
+    case sim::CoreState::kOff: state = "off"; break;
+  }
+  std::string s = fmt::format("{}: {} at PC 0x{:08x}", c.name(), state, c.hart().pc);
+  if (c.state() == sim::CoreState::kSleeping) s += ", " + eu_.describe_wait(i);
+  return s;
+}
+
+uint64_t Cluster::run_until(uint64_t until) {
+  stop_ = false;
+  const unsigned n = cores();
+  while (now_ < until && !stop_) {
+    // Cores that can issue this cycle; jump over cycles in which none can.
+    uint32_t ready = 0;
+    uint64_t earliest = UINT64_MAX;
+    for (unsigned c = 0; c < n; ++c) {
+      sim::Core& core = *cores_[c];
+      if (core.state() != sim::CoreState::kRunning) continue;
+      if (core.cycle() <= now_) {
+        core.sleep_until(now_);  // woken for a cycle that has already begun elsewhere
+        ready |= 1u << c;
+      } else {
+        earliest = std::min(earliest, core.cycle());
+      }
+    }
+    if (ready == 0) {
+      if (earliest == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
+      now_ = std::min(earliest, until);
+      continue;
+    }
+    // Phase 1: post the L1 requests of this cycle. Phases 2-3: arbitrate; losers retry next cycle.
+    uint32_t requested = 0;
+    for (uint32_t r = ready; r != 0; r &= r - 1) {
+      unsigned c = static_cast<unsigned>(std::countr_zero(r));
+      sim::Core& core = *cores_[c];
+      int bank = core.next_access_bank(kTcdmBase, kTcdmSize);
+      if (bank < 0) bank = core.next_access_bank(kTcdmAlias, kTcdmSize);
+      if (bank >= 0) {
+        xbar_.post(c, static_cast<unsigned>(bank));
+        requested |= 1u << c;
+      }
+    }
+    uint32_t losers = requested != 0 ? xbar_.arbitrate() : 0;
+    // Phase 4: commit, in core order (the order cannot change a result: see tcdm_interconnect.hpp).
+    for (uint32_t r = ready; r != 0; r &= r - 1) {
+      unsigned c = static_cast<unsigned>(std::countr_zero(r));
+      sim::Core& core = *cores_[c];
+      if (losers & (1u << c))
+        core.stall(1, &sim::CoreStats::tcdm_conflict);
+      else
+        core.step();
+      if (core.state() == sim::CoreState::kHalted)
+        throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
+                                     core.hart().pc, core.name()));
+    }
+    ++now_;
+  }
+  return now_;
+}
+
+}  // namespace gap8::cluster

@@ -1,0 +1,122 @@
+// The GAP8 cluster: 8 RI5CY cores, the 64 KB TCDM behind the logarithmic interconnect, the event
+// unit, the cluster control unit, and the cycle scheduler that runs them.
+//
+// Addresses: gap8/FACTS.md C and D. Each core has its own view (its demux window and alias at 0x0
+// are its own); the SoC (sim/soc/gap8_soc.cpp) adds the SoC side (L2, peripherals) to each view and
+// maps the cluster into the FC's view.
+//
+// The scheduler advances one cluster cycle at a time, in the interconnect's fixed phases: every core
+// ready this cycle posts its TCDM request (if its next instruction is an L1 load or store), the banks
+// arbitrate, losers stall a cycle, and the rest execute their instruction in core order. Cores that
+// sleep are not visited; when no core is ready the clock jumps to the next ready core.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cluster/cluster_ctrl.hpp"
+#include "cluster/event_unit.hpp"
+#include "cluster/tcdm_interconnect.hpp"
+#include "memory/address_space.hpp"
+#include "memory/ram.hpp"
+#include "memory/test_and_set.hpp"
+#include "sim/core/core.hpp"
+#include "sim/core/decode_cache.hpp"
+
+namespace gap8::cluster {
+
+inline constexpr uint32_t kTcdmBase = 0x10000000, kTcdmSize = 64 * 1024;
+inline constexpr uint32_t kTcdmAlias = 0x00000000;
+inline constexpr uint32_t kTasOffset = 0x00100000;  ///< test-and-set alias: +1 MB (ARCHI_L1_TAS_BIT 20)
+inline constexpr uint32_t kPeriphBase = 0x10200000, kPeriphAlias = 0x00200000;
+inline constexpr uint32_t kCtrlOffset = 0x0000, kCtrlSize = 0x400;
+inline constexpr uint32_t kEuGlobalOffset = 0x0800, kEuGlobalSize = 0x800;
+inline constexpr uint32_t kIcacheCtrlOffset = 0x1400, kIcacheCtrlSize = 0x400;
+inline constexpr uint32_t kDemuxOffset = 0x4000;  ///< 0x10204000 / 0x00204000: per-core window
+inline constexpr uint32_t kEuDemuxSize = 0x400;
+inline constexpr unsigned kClusterId = 0;
+
+struct ClusterConfig {
+  unsigned cores = 8;
+  uint32_t tcdm_latency = 1;   ///< cycles (FACTS.md C "Access latency": 1 + load-use)
+  uint32_t periph_latency = 1; ///< cluster peripherals (event unit, control) [U]
+  uint32_t wakeup_latency = 8; ///< event to first instruction (gvsoc 6 + 2, FACTS.md B p.elw)
+};
+
+/// Registers of the cluster icache control block (ENABLE 0x00, FLUSH 0x04): kept, no timing effect
+/// until the instruction cache is modelled.
+class IcacheCtrl final : public memory::Device {
+ public:
+  const char* name() const override { return "cluster icache control"; }
+  uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
+  void write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) override;
+
+ private:
+  uint32_t enable_ = 0;
+};
+
+class Cluster {
+ public:
+  Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const sim::TimingParams& timing);
+  Cluster(const Cluster&) = delete;
+  Cluster& operator=(const Cluster&) = delete;
+
+  unsigned cores() const { return static_cast<unsigned>(cores_.size()); }
+  sim::Core& core(unsigned i) { return *cores_[i]; }
+  memory::AddressSpace& view(unsigned i) { return *views_[i]; }
+  memory::Ram& tcdm() { return tcdm_; }
+  EventUnit& event_unit() { return eu_; }
+  TcdmInterconnect& interconnect() { return xbar_; }
+  ClusterCtrl& ctrl() { return ctrl_; }
+
+  /// Maps L1, its test-and-set alias and the cluster peripherals (global view) into an outside
+  /// master's view (the FC).
+  void map_into_external(memory::AddressSpace& view, uint32_t latency);
+
+  /// Current cluster cycle.
+  uint64_t now() const { return now_; }
+  /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.
+  uint64_t run_until(uint64_t until);
+  void stop() { stop_ = true; }
+  /// True while some core is running (not sleeping, halted or off).
+  bool any_running() const;
+  /// The cycle at which the cluster must be re-run when nothing else happens: the earliest
+  /// running core's clock, or UINT64_MAX when every core sleeps or is off.
+  uint64_t next_ready() const;
+
+  /// A core's state in one line, for deadlock reports.
+  std::string describe(unsigned core) const;
+
+  void set_tracer(sim::Tracer* t);
+
+  /// The time of masters outside the cluster, in cluster cycles (the FC's clock, converted): cores
+  /// started or woken by the FC begin at that time.
+  void set_external_clock(std::function<uint64_t()> now) { external_now_ = std::move(now); }
+  /// Called when an outside master starts or wakes cluster cores, so that it can yield to them.
+  void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
+
+ private:
+  uint64_t external_now() const;
+  void start_core(unsigned c, uint32_t pc);
+
+  ClusterConfig config_;
+  memory::Ram tcdm_{"cluster TCDM", kTcdmSize};
+  sim::DecodeCache tcdm_code_{tcdm_};
+  memory::TestAndSet tas_{tcdm_};
+  std::vector<std::unique_ptr<memory::AddressSpace>> views_;
+  std::vector<std::unique_ptr<sim::Core>> cores_;
+  EventUnit eu_;
+  ClusterCtrl ctrl_;
+  IcacheCtrl icache_ctrl_;
+  TcdmInterconnect xbar_;
+  uint64_t now_ = 0;
+  bool stop_ = false;
+  std::function<uint64_t()> external_now_;
+  std::function<void()> on_activity_;
+};
+
+}  // namespace gap8::cluster

@@ -1,0 +1,60 @@
+// The cluster's logarithmic interconnect in front of the 16 TCDM banks.
+//
+// Protocol (gap8/FACTS.md C "Cluster TCDM"; REFERENCE.md "one bank conflict stalls the losing access
+// one cycle"): the 64 KB TCDM is 16 word-interleaved banks, bank = (address >> 2) & 15. Each bank
+// serves one access per cycle. Every cycle runs in fixed phases:
+//   1. post:      each requester (a core, later a DMA port or the FC) posts at most one request;
+//   2. arbitrate: per bank, one requester is granted, round-robin: the bank's priority pointer
+//                 starts after the last requester it granted;
+//   3. observe:   the losers stall one cycle and post again the next cycle;
+//   4. commit:    granted accesses execute.
+// Because only one access per bank is granted per cycle and two accesses to the same word are in
+// the same bank, the result never depends on the order in which requesters were visited.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace gap8::cluster {
+
+class TcdmInterconnect {
+ public:
+  static constexpr unsigned kBanks = 16;
+  static constexpr unsigned kMaxRequesters = 32;
+
+  explicit TcdmInterconnect(unsigned requesters);
+
+  static unsigned bank_of(uint32_t addr) { return (addr >> 2) & (kBanks - 1); }
+
+  /// Phase 1: requester r wants bank b this cycle.
+  void post(unsigned requester, unsigned bank) {
+    requests_[bank] |= 1u << requester;
+    busy_banks_ |= 1u << bank;
+  }
+  /// Phases 2-3: grants one requester per requested bank; returns the mask of requesters that lost
+  /// (they must retry next cycle). Clears the posted requests.
+  uint32_t arbitrate();
+
+  struct BankStats {
+    uint64_t accesses = 0;
+    uint64_t conflicts = 0;  ///< requests that lost (one per losing requester per cycle)
+  };
+  struct RequesterStats {
+    uint64_t accesses = 0;
+    uint64_t conflicts = 0;
+  };
+  const BankStats& bank_stats(unsigned b) const { return banks_[b]; }
+  const RequesterStats& requester_stats(unsigned r) const { return requesters_[r]; }
+  unsigned requesters() const { return nreq_; }
+
+ private:
+  unsigned nreq_;
+  std::array<uint32_t, kBanks> requests_{};
+  std::array<uint8_t, kBanks> next_priority_{};  ///< round-robin pointer per bank
+  uint32_t busy_banks_ = 0;
+  std::array<BankStats, kBanks> banks_{};
+  std::vector<RequesterStats> requesters_;
+};
+
+}  // namespace gap8::cluster
