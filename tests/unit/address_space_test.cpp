@@ -252,18 +252,28 @@ TEST(AddressSpace, LatencyAccumulatesUntilTakenAndDebugAccessIsFree) {
   EXPECT_EQ(as.take_stall_cycles(), 0u);
 }
 
-// A window smaller than the access: the fast path's bound `off <= size - sizeof(T)` is computed in
-// size_t and wraps for size < sizeof(T).
+// A window smaller than the access. The RAM is larger than the window, so that the bug below stays
+// inside the RAM's storage (and does not crash an ASan build) but is visible.
 TEST(AddressSpace, WindowSmallerThanTheAccess) {
-  Ram r("tiny", 2);
+  Ram r("tiny", 8);
   AddressSpace as("test");
   as.map_ram(0x1C000000, 2, r, 0, 1, "tiny");
-  // BUG: memory/address_space.hpp load()/store(): with w->size < sizeof(T), `w->size - sizeof(T)`
-  // wraps and the fast path memcpy's past the window (and the RAM's storage). Fix: test
-  // `w->size >= sizeof(T) && off <= w->size - sizeof(T)`, or compare in uint64_t
-  // (`uint64_t{off} + sizeof(T) <= w->size`).
-  GTEST_SKIP() << "BUG: a 4-byte access to a 2-byte window reads past the RAM";
+  bool threw = false;
+  try {
+    as.store<uint32_t>(0x1C000000, 0xFFFFFFFF);
+  } catch (const UnmappedAccess& e) {
+    threw = true;
+    EXPECT_EQ(e.addr(), 0x1C000002u);  // the first byte outside the window
+  }
+  // BUG: memory/address_space.hpp load()/store(): the fast-path bound `off <= w->size - sizeof(T)`
+  // is computed in size_t and wraps for a window smaller than the access, so the access runs past
+  // the window (past the RAM's storage if the window ends it: an ASan heap-buffer-overflow with a
+  // 2-byte RAM). Fix: `uint64_t{off} + sizeof(T) <= w->size`.
+  if (!threw) GTEST_SKIP() << "BUG: a 4-byte store to a 2-byte window wrote past the window";
+  EXPECT_EQ(r.data()[2], 0u);
+  EXPECT_EQ(r.data()[3], 0u);
   EXPECT_THROW(as.load<uint32_t>(0x1C000000), UnmappedAccess);
+  EXPECT_EQ(as.load<uint16_t>(0x1C000000), 0xFFFFu);
 }
 
 // ---- decode cache coherence -------------------------------------------------------------------
