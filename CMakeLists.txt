@@ -58,6 +58,7 @@ add_library(libgap8sim STATIC
   isa/xpulpv2_simd.cpp
   memory/address_space.cpp
   sim/core/core.cpp
+  sim/core/perf_counters.cpp
   sim/core/timing.cpp
   sim/elf_loader.cpp
   sim/symbols.cpp

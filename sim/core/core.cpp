@@ -7,6 +7,7 @@
 
 #include "isa/bits.hpp"
 #include "isa/formats.hpp"
+#include "sim/core/perf_counters.hpp"
 #include "sim/trace.hpp"
 
 namespace gap8::sim {
@@ -16,6 +17,21 @@ Core::Core(std::string name, uint32_t hartid, memory::AddressSpace& view,
     : name_(std::move(name)), view_(view), decoder_(decoder), timing_(timing) {
   hart_.hartid = hartid;
   hart_.mem = &view_;
+  perf_ = std::make_unique<PerfCounters>(*this);
+  hart_.csr_ext = perf_.get();
+}
+
+Core::~Core() = default;
+
+void Core::count_external(bool is_load, uint32_t cycles) {
+  stats_.memory += cycles;
+  if (is_load) {
+    ++stats_.ext_loads;
+    stats_.ext_load_cycles += cycles;
+  } else {
+    ++stats_.ext_stores;
+    stats_.ext_store_cycles += cycles;
+  }
 }
 
 void Core::reset(uint32_t pc) {
@@ -81,7 +97,8 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
   switch (static_cast<TimingClass>(d.timing_class)) {
     case TimingClass::kLoad:
     case TimingClass::kStore: {
-      if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
+      bool is_load = d.timing_class == static_cast<uint8_t>(TimingClass::kLoad);
+      if (is_load) {
         ++stats_.loads;
         load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
       } else {
@@ -92,7 +109,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
         stats_.misaligned += t.misaligned_penalty;
       }
       uint32_t mem = view_.take_stall_cycles();
-      stats_.memory += mem;
+      if (mem != 0) count_external(is_load, mem);
       extra += mem;
       break;
     }
@@ -106,11 +123,13 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       }
       break;
     case TimingClass::kJal:
+      ++stats_.jumps;
       extra += t.jump_penalty;
       stats_.jump += t.jump_penalty;
       redirect_unaligned_ = (h.npc & 2) != 0;
       break;
     case TimingClass::kJalr: {
+      ++stats_.jumps;
       uint32_t e = t.jump_penalty + ((prev_writes_ & isa::reg_bit(d.rs1)) ? t.jalr_dependency_stall : 0);
       extra += e;
       stats_.jump += e;
@@ -235,7 +254,7 @@ template <bool kTrace>
       ++stats_.loads;
       load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
       uint32_t mem = view_.take_stall_cycles();
-      stats_.memory += mem;
+      if (mem != 0) count_external(true, mem);
       cost += mem;
     } else {
       cost += dynamic_cost(d, pc, divisor);
@@ -245,6 +264,7 @@ template <bool kTrace>
   if (h.hwloop_armed) [[unlikely]]
     hwloop_step(pc);
   ++stats_.instructions;
+  stats_.compressed += d.len == 2;
   ++h.instret;
   h.cycle += cost;
   if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);

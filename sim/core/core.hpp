@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "isa/decoder.hpp"
@@ -21,6 +22,7 @@
 namespace gap8::sim {
 
 class Tracer;
+class PerfCounters;
 
 /// Where a core's cycles went. Every cycle is in exactly one bucket: cycles == sum of the buckets.
 struct CoreStats {
@@ -35,6 +37,10 @@ struct CoreStats {
   uint64_t tcdm_conflict = 0;   ///< cycles lost to TCDM bank conflicts (TCDM_CONT)
   uint64_t elw = 0;             ///< extra cycles of p.elw (not the sleep itself)
   uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0;
+  uint64_t jumps = 0;              ///< jal/jalr (and mret)
+  uint64_t compressed = 0;         ///< RVC instructions
+  uint64_t ext_loads = 0, ext_stores = 0;  ///< accesses to memories slower than one cycle
+  uint64_t ext_load_cycles = 0, ext_store_cycles = 0;  ///< their extra cycles
 
   uint64_t cycles() const {
     return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep +
@@ -48,6 +54,7 @@ class Core {
  public:
   Core(std::string name, uint32_t hartid, memory::AddressSpace& view, const isa::Decoder& decoder,
        const TimingParams& timing);
+  ~Core();
   Core(const Core&) = delete;
   Core& operator=(const Core&) = delete;
 
@@ -55,6 +62,7 @@ class Core {
   isa::Hart& hart() { return hart_; }
   const isa::Hart& hart() const { return hart_; }
   const CoreStats& stats() const { return stats_; }
+  PerfCounters& perf_counters() { return *perf_; }
   CoreState state() const { return state_; }
   uint64_t cycle() const { return hart_.cycle; }
   const isa::Decoder& decoder() const { return decoder_; }
@@ -105,6 +113,7 @@ class Core {
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
   void hwloop_step(uint32_t pc);
+  void count_external(bool is_load, uint32_t cycles);
   [[noreturn]] void fault(const std::string& what) const;
 
   std::string name_;
@@ -113,6 +122,7 @@ class Core {
   const isa::Decoder& decoder_;
   const TimingParams& timing_;
   CoreStats stats_;
+  std::unique_ptr<PerfCounters> perf_;
   CoreState state_ = CoreState::kOff;
   Tracer* tracer_ = nullptr;
   uint64_t until_ = 0;
