@@ -27,7 +27,9 @@ set(GAP8_FC_COMPUTE_REPS "" CACHE STRING
 # ---- Runtime library ------------------------------------------------------
 add_library(gap8rt STATIC
   runtime/crt0.S
-  runtime/gap8_io.c)
+  runtime/gap8_io.c
+  runtime/gap8_cluster.c
+  runtime/gap8_cluster_entry.S)
 target_include_directories(gap8rt PUBLIC
   "${GAP8_WL_DIR}/runtime"
   "${GAP8_WL_DIR}/include")
@@ -79,3 +81,4 @@ endfunction()
 add_subdirectory(demo)
 add_subdirectory(bench)
 add_subdirectory(tests)
+add_subdirectory(cluster)

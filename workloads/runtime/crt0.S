@@ -11,7 +11,10 @@
  * Every slot is one uncompressed `jal x0`, so the table is exactly 0x90 bytes.
  *
  * The simulator starts the FC at the ELF entry, which is _start (the reset
- * slot also jumps there).  _start sets gp, tp (picolibc keeps errno in TLS)
+ * slot also jumps there).  Cluster cores boot at BOOTADDR + 0x80, the reset
+ * slot, so they reach _start too: _start sends every hart whose mhartid
+ * cluster id is not 32 (the FC's, FACTS.md C "Other") to
+ * __gap8_cluster_entry (gap8_cluster_entry.S).  On the FC, _start sets gp, tp (picolibc keeps errno in TLS)
  * and sp (top of the FC TCDM), points mtvec at the table, copies .data/.tdata
  * if their load address differs, clears .tbss/.bss, runs constructors, calls
  * main(0, NULL, NULL) and passes its result to exit().
@@ -44,6 +47,16 @@ __gap8_vectors:
     .type _start, @function
 _start:
     .option push
+    .option norvc                       /* keeps the FC's path 4-byte aligned */
+    csrr    t0, mhartid
+    srli    t0, t0, 5
+    andi    t0, t0, 0x3F                /* cluster id = mhartid[10:5] */
+    li      t1, 32                      /* the FC's cluster id */
+    beq     t0, t1, 0f
+    j       __gap8_cluster_entry
+    .option pop
+0:
+    .option push
     .option norelax
     la      gp, __global_pointer$
     .option pop
@@ -73,6 +86,14 @@ _start:
     addi    a0, a0, 4
     j       3b
 4:
+    /* Clear .l1_bss (cluster L1, 8-byte aligned bounds). */
+    la      a0, __l1_bss_start
+    la      a2, __l1_bss_end
+6:  bgeu    a0, a2, 7f
+    sw      zero, 0(a0)
+    addi    a0, a0, 4
+    j       6b
+7:
     call    __libc_init_array
 
     li      a0, 0                       /* argc */

@@ -5,6 +5,11 @@
  *                                 .text, .rodata, .data, .tdata, .tbss, .bss, heap
  *   FC TCDM  0x1B000000,  16 KB : .fc_tcdm (optional fast data, loaded in place),
  *                                 stack (top __stack_size bytes, default 8 KB)
+ *   L1       0x10000000,  64 KB : cluster TCDM (FACTS.md C): .l1 (initialised data,
+ *                                 loaded in place), .l1_bss (cleared by crt0 on the
+ *                                 FC), then the 8 cluster-core stacks at the top
+ *                                 (__cl_stack_size each, default 2 KB; core c's
+ *                                 stack ends at __l1_stacks_top - c*__cl_stack_size)
  *
  * Every output section has VMA == LMA, so the ELF loader puts each byte at its
  * final address and crt0's .data copy is a no-op (it is kept for scripts that
@@ -19,9 +24,12 @@ MEMORY
 {
     L2      (rwx) : ORIGIN = 0x1C000000, LENGTH = 512K
     FC_TCDM (rw)  : ORIGIN = 0x1B000000, LENGTH = 16K
+    L1      (rw)  : ORIGIN = 0x10000000, LENGTH = 64K
 }
 
 __stack_size = DEFINED(__stack_size) ? __stack_size : 8K;
+__cl_stack_size = DEFINED(__cl_stack_size) ? __cl_stack_size : 2K;
+__cl_nb_stacks = 8;
 
 PHDRS
 {
@@ -29,6 +37,7 @@ PHDRS
     data    PT_LOAD FLAGS(6);   /* R W */
     tls     PT_TLS;
     tcdm    PT_LOAD FLAGS(6);   /* R W */
+    l1      PT_LOAD FLAGS(6);   /* R W */
 }
 
 SECTIONS
@@ -147,6 +156,28 @@ SECTIONS
         __stack = .;
     } > FC_TCDM :tcdm
 
+    /* Cluster L1: shared data, then the cluster cores' stacks at the top. */
+    .l1 ORIGIN(L1) : {
+        __l1_start = .;
+        *(.l1 .l1.* .l1_data .l1_data.*)
+        . = ALIGN(8);
+        __l1_end = .;
+    } > L1 :l1
+
+    .l1_bss (NOLOAD) : ALIGN(8) {
+        __l1_bss_start = .;
+        *(.l1_bss .l1_bss.*)
+        . = ALIGN(8);
+        __l1_bss_end = .;
+    } > L1 :l1
+
+    .l1_stacks ORIGIN(L1) + LENGTH(L1) - __cl_nb_stacks * __cl_stack_size (NOLOAD) : {
+        __l1_stacks_bottom = .;
+        . += __cl_nb_stacks * __cl_stack_size;
+        __l1_stacks_top = .;
+    } > L1 :l1
+
+    ASSERT(__l1_bss_end <= __l1_stacks_bottom, "gap8.ld: L1 data overlaps the cluster stacks")
     ASSERT(ADDR(.vectors) == 0x1C000000, "gap8.ld: .vectors must start at 0x1C000000")
     ASSERT(SIZEOF(.vectors) == 0x90, "gap8.ld: vector table must be 36 words (crt0.S)")
     ASSERT(__fc_tcdm_end <= __stack_bottom, "gap8.ld: .fc_tcdm overlaps the stack")
