@@ -215,14 +215,17 @@ void EventUnit::write(uint32_t offset, uint32_t value, unsigned size, const memo
   uint64_t now = now_of(c);
   if (offset < kCoreArea) return core_write(c, offset, value, offset);
   if (offset == kDispatchFifo) {
+    // RTL hw_dispatch: one FIFO with a valid bit per team core; the dispatch event goes to a core
+    // only while its pop (the p.elw) is pending and a value is valid for it, so it is consumed by
+    // the pop and never left in the buffer, where it would end the core's next wait (a barrier's
+    // TRIGGER_WAIT_CLEAR with the dispatch event unmasked, as pulp-os's slaves have it). Writes
+    // have no overflow check: a team core that never pops (the master, which is in TEAM_CONFIG
+    // in pulp-os's rt_team_fork) just has its oldest values overwritten.
     for (unsigned t = 0; t < cores_.size(); ++t) {
       if (!(team_mask_ & (1u << t))) continue;
       CoreRegs& r = cores_state_[t];
-      if (r.dispatch.size() >= kDispatchDepth)
-        throw GuestFault(fmt::format("{}: dispatcher FIFO of core {} overflows (depth {})", name_, t,
-                                     kDispatchDepth));
+      if (r.dispatch.size() >= kDispatchDepth) r.dispatch.pop_front();
       r.dispatch.push_back(value);
-      r.buffer |= 1u << event::kDispatch;
       try_wake(t, now);
     }
     return;
