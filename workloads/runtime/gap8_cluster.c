@@ -63,11 +63,13 @@ unsigned gap8_nb_cores(void) { return gap8_cl_nb_cores; }
 void __gap8_cluster_master(void) __attribute__((noreturn));
 void __gap8_cluster_master(void)
 {
-    gap8_evt_mask_set((1u << GAP8_EVT_CLUSTER_CALL) | (1u << GAP8_EVT_BARRIER) |
-                      (1u << GAP8_EVT_MUTEX));
+    /* Event 1 is unmasked only while the master waits for it: it may stay in
+     * the buffer (the FC posts a task before the master first sleeps), and a
+     * barrier's TRIGGER_WAIT_CLEAR ends on any unmasked buffered event. */
+    gap8_evt_mask_set((1u << GAP8_EVT_BARRIER) | (1u << GAP8_EVT_MUTEX));
     for (;;) {
         while (!gap8_cl_task.pending)
-            gap8_elw(GAP8_EU_EVENT_WAIT_CLEAR);
+            gap8_evt_wait_clear(1u << GAP8_EVT_CLUSTER_CALL);
         gap8_cl_task.pending = 0;
         gap8_cl_task.result = gap8_cl_task.fn(gap8_cl_task.arg);
         gap8_cl_task.done = 1;
