@@ -16,3 +16,5 @@ gap8_test(illegal_insn     EXIT 70 SOURCES illegal_insn.S
           STDERR "illegal instruction 0x0000 \\(PC 0x1c[0-9a-f]+, core FC\\)")
 gap8_test(runaway          EXIT 124 SOURCES runaway.S ARGS --max-cycles 100000
           STDERR "cycle limit reached: 100000 FC cycles")
+gap8_test(xpulp_builtins   EXIT 0       SOURCES xpulp_builtins.c)
+gap8_test(xpulp_hwloop     EXIT 0       SOURCES xpulp_hwloop.c)
