@@ -18,3 +18,4 @@ gap8_test(runaway          EXIT 124 SOURCES runaway.S ARGS --max-cycles 100000
           STDERR "cycle limit reached: 100000 FC cycles")
 gap8_test(xpulp_builtins   EXIT 0       SOURCES xpulp_builtins.c)
 gap8_test(xpulp_hwloop     EXIT 0       SOURCES xpulp_hwloop.c)
+gap8_test(xpulp_matmul     EXIT 0       SOURCES xpulp_matmul.c)
