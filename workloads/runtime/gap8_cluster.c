@@ -44,16 +44,26 @@ void gap8_cluster_start(unsigned ncores)
     gap8_write32(GAP8_CL_CTRL_FETCH_EN, (1u << ncores) - 1u);
 }
 
-int gap8_cluster_call(int (*fn)(void *), void *arg)
+void gap8_cluster_call_async(int (*fn)(void *), void *arg)
 {
     gap8_cl_task.fn = fn;
     gap8_cl_task.arg = arg;
     gap8_cl_task.done = 0;
     gap8_cl_task.pending = 1;
     gap8_cluster_evt_trigger(GAP8_EVT_CLUSTER_CALL, 1u << 0);
+}
+
+int gap8_cluster_wait(void)
+{
     while (!gap8_cl_task.done)
         gap8_elw(GAP8_EU_EVENT_WAIT_CLEAR); /* FC event unit, mask bit 1 */
     return gap8_cl_task.result;
+}
+
+int gap8_cluster_call(int (*fn)(void *), void *arg)
+{
+    gap8_cluster_call_async(fn, arg);
+    return gap8_cluster_wait();
 }
 
 unsigned gap8_nb_cores(void) { return gap8_cl_nb_cores; }

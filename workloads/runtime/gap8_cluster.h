@@ -140,6 +140,10 @@ void gap8_cluster_start(unsigned ncores);
 /* Runs fn(arg) on cluster core 0 and returns its result; the FC sleeps on its
  * event unit meanwhile. fn may call gap8_team_fork(). */
 int gap8_cluster_call(int (*fn)(void *), void *arg);
+/* The two halves of gap8_cluster_call(): post the task and return at once;
+ * sleep until it has finished and return its result. One task at a time. */
+void gap8_cluster_call_async(int (*fn)(void *), void *arg);
+int gap8_cluster_wait(void);
 
 /* ---- Cluster side ------------------------------------------------------- */
 /* The number of cluster cores started by gap8_cluster_start(). */
