@@ -123,8 +123,9 @@
 #define XP_LP_SETUPI(L, COUNT, END) "xp_lp_setupi " #L ", " COUNT ", " END "\n"
 /* lp.setup L, REG, END      TSV match 0x0000407b mask 0x0000707f: end offset [31:20], count reg rs1. */
 #define XP_LP_SETUP(L, REG, END)    "xp_lp_setup " #L ", " REG ", " END "\n"
-/* lp.counti L, COUNT        TSV match 0x0000307b mask 0x000ff07f */
-#define XP_LP_COUNTI(L, COUNT) ".insn i 0x7b, 3, x" #L ", x0, " COUNT "\n"
+/* lp.counti L, COUNT        TSV match 0x0000307b mask 0x000ff07f.  COUNT 0..4095 goes in as the
+ * signed 12-bit value with the same bits, which is what .insn i takes. */
+#define XP_LP_COUNTI(L, COUNT) ".insn i 0x7b, 3, x" #L ", x0, ((" COUNT ") ^ 0x800) - 0x800\n"
 /* lp.count L, REG           TSV match 0x0000207b mask 0xfff0707f */
 #define XP_LP_COUNT(L, REG)    ".insn i 0x7b, 2, x" #L ", " REG ", 0\n"
 /* lp.starti L, TARGET / lp.endi L, TARGET   TSV 0x0000007b / 0x0000107b mask 0x000ff07f:

@@ -19,3 +19,4 @@ gap8_test(runaway          EXIT 124 SOURCES runaway.S ARGS --max-cycles 100000
 gap8_test(xpulp_builtins   EXIT 0       SOURCES xpulp_builtins.c)
 gap8_test(xpulp_hwloop     EXIT 0       SOURCES xpulp_hwloop.c)
 gap8_test(xpulp_matmul     EXIT 0       SOURCES xpulp_matmul.c)
+gap8_test(xpulp_encodings  EXIT 0       SOURCES xpulp_encodings.c)
