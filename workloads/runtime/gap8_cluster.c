@@ -5,7 +5,8 @@
 #include "gap8_cluster.h"
 
 /* The offload slot (the runtime's __rt_cluster_pool, FACTS.md D): in L1,
- * written by the FC, read by the master. */
+ * written by the FC, read by the master. In .l1 (zeros loaded by the ELF
+ * loader), not .l1_bss: FC-only programs then clear no L1 at start-up. */
 struct gap8_cluster_task {
     int (*volatile fn)(void *);
     void *volatile arg;
@@ -14,8 +15,8 @@ struct gap8_cluster_task {
     volatile uint32_t done;    /* set by the master when fn has returned */
 };
 
-static struct gap8_cluster_task gap8_cl_task GAP8_L1_BSS;
-static volatile uint32_t gap8_cl_nb_cores GAP8_L1_BSS;
+static struct gap8_cluster_task gap8_cl_task GAP8_L1;
+static volatile uint32_t gap8_cl_nb_cores GAP8_L1;
 
 extern char __gap8_vectors[];
 
