@@ -14,8 +14,10 @@ gap8_test(unmapped_access  EXIT 70 SOURCES unmapped_access.c
           STDERR "load of 4 bytes at unmapped address 0x30000000 \\(PC 0x1c[0-9a-f]+, core FC\\)")
 gap8_test(illegal_insn     EXIT 70 SOURCES illegal_insn.S
           STDERR "illegal instruction 0x0000 \\(PC 0x1c[0-9a-f]+, core FC\\)")
+# The limit is checked between instructions: the 2-cycle `j .` ends at the limit or one past it,
+# depending on the parity of the start-up code's cycles.
 gap8_test(runaway          EXIT 124 SOURCES runaway.S ARGS --max-cycles 100000
-          STDERR "cycle limit reached: 100000 FC cycles")
+          STDERR "cycle limit reached: 10000[01] FC cycles")
 gap8_test(xpulp_builtins   EXIT 0       SOURCES xpulp_builtins.c)
 gap8_test(xpulp_hwloop     EXIT 0       SOURCES xpulp_hwloop.c)
 gap8_test(xpulp_matmul     EXIT 0       SOURCES xpulp_matmul.c)
