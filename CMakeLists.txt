@@ -57,6 +57,7 @@ add_library(libgap8sim STATIC
   isa/xpulpv2_mem.cpp
   isa/xpulpv2_simd.cpp
   memory/address_space.cpp
+  memory/icache.cpp
   sim/core/core.cpp
   sim/core/perf_counters.cpp
   sim/core/timing.cpp

@@ -8,24 +8,11 @@
 
 namespace gap8::cluster {
 
-uint32_t IcacheCtrl::read(uint32_t offset, unsigned size, const memory::Initiator&) {
-  if (offset == 0x00 && size == 4) return enable_;
-  throw GuestFault(fmt::format("load at cluster icache control offset 0x{:03x}: register not modelled", offset));
-}
-
-void IcacheCtrl::write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator&) {
-  if (size == 4 && offset == 0x00) {
-    enable_ = value;
-    return;
-  }
-  if (size == 4 && offset == 0x04) return;  // FLUSH: the decode cache is always coherent
-  throw GuestFault(fmt::format("store at cluster icache control offset 0x{:03x}: register not modelled", offset));
-}
-
 Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const sim::TimingParams& timing)
     : config_(config),
       eu_("cluster event unit", config.cores, 1, config.wakeup_latency),
       ctrl_([this](unsigned c, uint32_t pc) { start_core(c, pc); }),
+      icache_("cluster icache", config.icache),
       xbar_(config.cores) {
   if (config.cores == 0 || config.cores > ClusterCtrl::kCores)
     throw std::invalid_argument("a GAP8 cluster has 1 to 8 cores");
@@ -49,6 +36,7 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
       v->map_device(base + kDemuxOffset, kEuDemuxSize, eu_, config.periph_latency, "event unit (demux)");
     }
     cores_.push_back(std::make_unique<sim::Core>(fmt::format("CL{}", c), hartid, *v, decoder, timing));
+    cores_.back()->set_icache(&icache_);
     raw.push_back(cores_.back().get());
     views_.push_back(std::move(v));
   }

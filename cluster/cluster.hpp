@@ -22,6 +22,7 @@
 #include "cluster/event_unit.hpp"
 #include "cluster/tcdm_interconnect.hpp"
 #include "memory/address_space.hpp"
+#include "memory/icache.hpp"
 #include "memory/ram.hpp"
 #include "memory/test_and_set.hpp"
 #include "sim/core/core.hpp"
@@ -45,18 +46,7 @@ struct ClusterConfig {
   uint32_t tcdm_latency = 1;   ///< cycles (FACTS.md C "Access latency": 1 + load-use)
   uint32_t periph_latency = 1; ///< cluster peripherals (event unit, control) [U]
   uint32_t wakeup_latency = 8; ///< event to first instruction (gvsoc 6 + 2, FACTS.md B p.elw)
-};
-
-/// Registers of the cluster icache control block (ENABLE 0x00, FLUSH 0x04): kept, no timing effect
-/// until the instruction cache is modelled.
-class IcacheCtrl final : public memory::Device {
- public:
-  const char* name() const override { return "cluster icache control"; }
-  uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
-  void write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) override;
-
- private:
-  uint32_t enable_ = 0;
+  memory::ICacheConfig icache;  ///< the shared instruction cache (memory/icache.hpp defaults)
 };
 
 class Cluster {
@@ -72,6 +62,7 @@ class Cluster {
   EventUnit& event_unit() { return eu_; }
   TcdmInterconnect& interconnect() { return xbar_; }
   ClusterCtrl& ctrl() { return ctrl_; }
+  memory::ICache& icache() { return icache_; }
 
   /// Maps L1, its test-and-set alias and the cluster peripherals (global view) into an outside
   /// master's view (the FC).
@@ -111,7 +102,8 @@ class Cluster {
   std::vector<std::unique_ptr<sim::Core>> cores_;
   EventUnit eu_;
   ClusterCtrl ctrl_;
-  IcacheCtrl icache_ctrl_;
+  memory::ICache icache_;
+  memory::ICacheCtrl icache_ctrl_{icache_};
   TcdmInterconnect xbar_;
   uint64_t now_ = 0;
   bool stop_ = false;

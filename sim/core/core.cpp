@@ -209,6 +209,15 @@ template <bool kTrace>
   const uint32_t pc = h.pc;
   const isa::DecodedInsn& d = fetch_fast(pc);
   uint32_t cost = 1;
+  if (icache_ != nullptr) {
+    uint32_t line = pc >> icache_->line_shift();
+    if (line != icache_line_) [[unlikely]] {
+      icache_line_ = line;
+      uint32_t s = icache_->fetch(pc, h.cycle);
+      cost += s;
+      stats_.imiss += s;
+    }
+  }
   if ((d.reads | d.writes) & (load_rd_mask_ | mul_rd_mask_)) [[unlikely]] {
     uint32_t s = (d.reads | d.writes) & load_rd_mask_ ? t.load_use_stall : t.mul_result_latency - 1;
     (((d.reads | d.writes) & load_rd_mask_) ? stats_.load_use : stats_.multicycle) += s;

@@ -16,6 +16,7 @@
 
 #include "isa/decoder.hpp"
 #include "isa/hart.hpp"
+#include "memory/icache.hpp"
 #include "sim/core/decode_cache.hpp"
 #include "sim/core/timing.hpp"
 
@@ -36,6 +37,7 @@ struct CoreStats {
   uint64_t sleep = 0;           ///< cycles spent asleep (wfi, event wait)
   uint64_t tcdm_conflict = 0;   ///< cycles lost to TCDM bank conflicts (TCDM_CONT)
   uint64_t elw = 0;             ///< extra cycles of p.elw (not the sleep itself)
+  uint64_t imiss = 0;           ///< cycles waiting for instruction-cache refills
   uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0;
   uint64_t jumps = 0;              ///< jal/jalr (and mret)
   uint64_t compressed = 0;         ///< RVC instructions
@@ -44,7 +46,7 @@ struct CoreStats {
 
   uint64_t cycles() const {
     return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep +
-           tcdm_conflict + elw;
+           tcdm_conflict + elw + imiss;
   }
 };
 
@@ -70,6 +72,11 @@ class Core {
   void reset(uint32_t pc);
   void set_state(CoreState s) { state_ = s; }
   void set_tracer(Tracer* t) { tracer_ = t; }
+  /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra).
+  void set_icache(memory::ICache* c) {
+    icache_ = c;
+    icache_line_ = ~0u;
+  }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
   /// Throws GuestFault for an illegal instruction (unless the hart traps them), an unmapped access
@@ -125,6 +132,8 @@ class Core {
   std::unique_ptr<PerfCounters> perf_;
   CoreState state_ = CoreState::kOff;
   Tracer* tracer_ = nullptr;
+  memory::ICache* icache_ = nullptr;
+  uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
   uint64_t until_ = 0;
 
   // Current code window: [code_base_, code_base_ + code_size_) maps onto code_slots_.

@@ -11,7 +11,7 @@ uint64_t PerfCounters::event_total(unsigned e) const {
     case pcer::kInstr: return s.instructions;
     case pcer::kLdStall: return s.load_use;
     case pcer::kJmpStall: return s.jump + s.branch;
-    case pcer::kImiss: return 0;  // no instruction-cache model yet: no misses
+    case pcer::kImiss: return s.imiss;
     case pcer::kLd: return s.loads;
     case pcer::kSt: return s.stores;
     case pcer::kJump: return s.jumps;

@@ -27,7 +27,8 @@ Gap8Soc::Gap8Soc(SocConfig config)
       cl_period_ps_(period_ps(config_.cl_mhz)),
       stdout_(config_.stdout_sink ? config_.stdout_sink : StdoutDevice::Sink(write_to_stdout)),
       apb_soc_ctrl_([this](uint32_t status) { on_exit(status); }),
-      fc_eu_("FC event unit", 1, 0, config_.cluster.wakeup_latency) {
+      fc_eu_("FC event unit", 1, 0, config_.cluster.wakeup_latency),
+      fc_icache_("FC icache", config_.fc_icache) {
   for (memory::Ram* r : {&l2_, &fc_tcdm_, &rom_})
     code_caches_.push_back(std::make_unique<sim::DecodeCache>(*r));
 
@@ -42,6 +43,9 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_view_.map_device(kFcEuDemuxAlias, kFcEuDemuxSize, fc_eu_, lat.fc_eu, "FC event unit (demux)");
   fc_view_.map_device(kFcEuDemux, kFcEuDemuxSize, fc_eu_, lat.fc_eu, "FC event unit (demux)");
   fc_view_.map_device(kFcEuGlobal, kFcEuGlobalSize, fc_eu_.global_view(), lat.fc_eu, "FC event unit");
+  fc_view_.map_device(kFcIcacheCtrl, kFcIcacheCtrlSize, fc_icache_ctrl_, lat.fc_eu, "FC icache control");
+  fc_view_.map_device(kFcIcacheCtrlAlias, kFcIcacheCtrlSize, fc_icache_ctrl_, lat.fc_eu,
+                      "FC icache control (alias)");
   fc_view_.map_ram(kL2Base, kL2Size, l2_, 0, lat.fc_l2, "L2");
   fc_view_.map_ram(kRomBase, kRomSize, rom_, 0, lat.fc_rom, "ROM");
   fc_view_.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.fc_periph, "APB SoC control");
@@ -61,7 +65,12 @@ Gap8Soc::Gap8Soc(SocConfig config)
     cluster_->core(c).hart().illegal_traps = config_.illegal_traps;
   }
 
+  for (memory::ICache* ic : {&fc_icache_, &cluster_->icache()}) {
+    ic->add_cacheable(kL2Base, kL2Size);
+    ic->add_cacheable(kRomBase, kRomSize);
+  }
   fc_ = std::make_unique<sim::Core>("FC", kFcHartId, fc_view_, decoder, config_.timing);
+  fc_->set_icache(&fc_icache_);
   fc_->hart().illegal_traps = config_.illegal_traps;
   fc_eu_.attach({fc_.get()});
 

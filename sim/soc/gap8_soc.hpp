@@ -34,6 +34,8 @@ struct SocConfig {
   sim::TimingParams timing;
   MemoryLatency latency;
   cluster::ClusterConfig cluster;
+  /// The FC's private instruction cache: 4 KB (SDK doc), miss = one L2 access [M].
+  memory::ICacheConfig fc_icache{4 * 1024, 16, 4, 8, true};
   double fc_mhz = 50.0;   ///< FC clock (PULP-Dronet's 50/100 MHz operating point)
   double cl_mhz = 100.0;  ///< cluster clock
   uint64_t sync_quantum_ps = 1'000'000;  ///< 1 us: how far one domain may run ahead of the other
@@ -94,6 +96,8 @@ class Gap8Soc {
   StdoutDevice stdout_;
   ApbSocCtrl apb_soc_ctrl_;
   cluster::EventUnit fc_eu_;
+  memory::ICache fc_icache_;
+  memory::ICacheCtrl fc_icache_ctrl_{fc_icache_};
   memory::AddressSpace fc_view_{"FC"};
   std::unique_ptr<sim::Core> fc_;
   std::unique_ptr<cluster::Cluster> cluster_;

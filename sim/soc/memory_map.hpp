@@ -40,6 +40,7 @@ struct MemoryLatency {
 
 /// FC event unit: demux view at 0x00204000 (FC view) / 0x1B204000, global view at 0x1B200800.
 inline constexpr uint32_t kFcEuDemux = 0x1B204000, kFcEuDemuxAlias = 0x00204000, kFcEuDemuxSize = 0x400;
+inline constexpr uint32_t kFcIcacheCtrl = 0x1B201400, kFcIcacheCtrlAlias = 0x00201400, kFcIcacheCtrlSize = 0x400;
 inline constexpr uint32_t kFcEuGlobal = 0x1B200800, kFcEuGlobalSize = 0x800;
 
 }  // namespace gap8::soc

@@ -116,13 +116,17 @@ TEST(Gap8Soc, WritingCorestatusWithoutBit31DoesNotExit) {
 TEST(Gap8Soc, RunawayProgramStopsAtTheCycleLimit) {
   Program prog({rv::addi(1, 1, 1), rv::jal(0, -4)});
   std::string out;
-  Gap8Soc soc(capture(out));
+  SocConfig cfg = capture(out);
+  cfg.fc_icache.miss_penalty = 10;
+  Gap8Soc soc(cfg);
   soc.load(prog.path);
-  soc::RunResult r = soc.run(3000);
+  soc::RunResult r = soc.run(3010);
   EXPECT_EQ(r.reason, StopReason::kCycleLimit);
-  EXPECT_GE(r.fc_cycles, 3000u);
-  EXPECT_LT(r.fc_cycles, 3003u);
-  EXPECT_EQ(r.instructions, 2000u);  // 1 + 2 cycles per iteration
+  EXPECT_GE(r.fc_cycles, 3010u);
+  EXPECT_LT(r.fc_cycles, 3013u);
+  // One icache miss on the loop's line (10 cycles), then 1 + 2 cycles per iteration.
+  EXPECT_EQ(r.instructions, 2000u);
+  EXPECT_EQ(soc.fc().stats().imiss, 10u);
   EXPECT_EQ(soc.fc().hart().x[1], 1000u);
 }
 

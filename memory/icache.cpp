@@ -1,0 +1,76 @@
+#include "memory/icache.hpp"
+
+#include <bit>
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "sim/error.hpp"
+
+namespace gap8::memory {
+
+ICache::ICache(std::string name, const ICacheConfig& cfg)
+    : name_(std::move(name)), cfg_(cfg), enabled_(cfg.enabled_at_reset) {
+  if (!std::has_single_bit(cfg.line_bytes) || cfg.ways == 0 || cfg.size_bytes % (cfg.line_bytes * cfg.ways) != 0)
+    throw std::invalid_argument(name_ + ": line size must be a power of two and size a multiple of line*ways");
+  line_shift_ = static_cast<unsigned>(std::countr_zero(cfg.line_bytes));
+  sets_ = cfg.size_bytes / (cfg.line_bytes * cfg.ways);
+  if (!std::has_single_bit(sets_)) throw std::invalid_argument(name_ + ": the number of sets must be a power of two");
+  lines_.resize(static_cast<size_t>(sets_) * cfg.ways);
+}
+
+void ICache::flush() {
+  for (Line& l : lines_) l.valid = false;
+}
+
+uint32_t ICache::fetch(uint32_t pc, uint64_t now) {
+  bool cacheable = false;
+  for (const Range& r : ranges_)
+    if (pc - r.base < r.size) cacheable = true;
+  if (!cacheable) return 0;
+  // Disabled, every fetch of a line goes to L2.
+  if (!enabled_) return cfg_.miss_penalty;
+  ++stats_.lookups;
+  uint32_t line = pc >> line_shift_;
+  uint32_t set = line & (sets_ - 1);
+  Line* ways = &lines_[static_cast<size_t>(set) * cfg_.ways];
+  ++use_clock_;
+  Line* victim = &ways[0];
+  for (uint32_t w = 0; w < cfg_.ways; ++w) {
+    Line& l = ways[w];
+    if (l.valid && l.tag == line) {
+      l.last_use = use_clock_;
+      if (l.ready_at > now) {
+        ++stats_.refill_waits;
+        return static_cast<uint32_t>(l.ready_at - now);
+      }
+      return 0;
+    }
+    if (!l.valid || (victim->valid && l.last_use < victim->last_use)) victim = &l;
+  }
+  ++stats_.misses;
+  victim->valid = true;
+  victim->tag = line;
+  victim->last_use = use_clock_;
+  victim->ready_at = now + cfg_.miss_penalty;
+  return cfg_.miss_penalty;
+}
+
+uint32_t ICacheCtrl::read(uint32_t offset, unsigned size, const Initiator&) {
+  if (offset == 0x00 && size == 4) return cache_.enabled() ? 0xFFFFFFFFu : 0u;
+  throw GuestFault(fmt::format("load at {} offset 0x{:03x}: register not modelled", cache_.name(), offset));
+}
+
+void ICacheCtrl::write(uint32_t offset, uint32_t value, unsigned size, const Initiator&) {
+  if (size == 4 && offset == 0x00) {
+    cache_.set_enabled(value != 0);
+    return;
+  }
+  if (size == 4 && offset == 0x04) {
+    cache_.flush();
+    return;
+  }
+  throw GuestFault(fmt::format("store at {} offset 0x{:03x}: register not modelled", cache_.name(), offset));
+}
+
+}  // namespace gap8::memory

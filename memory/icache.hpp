@@ -1,0 +1,92 @@
+// An instruction cache in front of L2 (and the ROM): the cluster's shared one and the FC's private
+// one are both this class (gap8/FACTS.md C "Instruction caches").
+//
+// Model: set-associative, LRU, lines of line_bytes; a fetch from a cacheable address looks up the
+// line; a miss stalls the fetching core for miss_penalty cycles and the line is then present for
+// every core sharing the cache. A core that hits a line still being refilled by another core waits
+// for the refill to finish (so two cores missing together do not both get it early). Fetches from
+// TCDMs are not cached. Only line changes are looked up by the core (sim/core/core.cpp), so a loop
+// inside one line costs one lookup.
+//
+// Sizes [M/U]: the SDK doc says cluster 16 KB shared, FC 4 KB; gvsoc models 4 KB and 1 KB with
+// 16-byte lines and 4 ways. The defaults follow the SDK doc (silicon documentation over a model).
+// Miss penalty [M]: not documented; gvsoc's refill path is cluster_ico +2, SoC AXI +9, L2 +8 = 19
+// cluster cycles; the FC's is taken as one L2 access (8 cycles).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "memory/device.hpp"
+
+namespace gap8::memory {
+
+struct ICacheConfig {
+  uint32_t size_bytes = 16 * 1024;
+  uint32_t line_bytes = 16;
+  uint32_t ways = 4;
+  uint32_t miss_penalty = 19;
+  bool enabled_at_reset = true;  ///< the GAP8 runtime enables it at boot; ours does not need to
+};
+
+struct ICacheStats {
+  uint64_t lookups = 0;
+  uint64_t misses = 0;
+  uint64_t refill_waits = 0;  ///< hits on a line another core was still refilling
+};
+
+class ICache {
+ public:
+  ICache(std::string name, const ICacheConfig& cfg);
+
+  const std::string& name() const { return name_; }
+  unsigned line_shift() const { return line_shift_; }
+  /// Adds a cacheable range (L2, ROM).
+  void add_cacheable(uint32_t base, uint32_t size) { ranges_.push_back({base, size}); }
+
+  /// A core fetches from the line holding pc at cycle `now`: returns the stall cycles.
+  uint32_t fetch(uint32_t pc, uint64_t now);
+
+  void set_enabled(bool on) { enabled_ = on; }
+  bool enabled() const { return enabled_; }
+  void flush();
+  const ICacheStats& stats() const { return stats_; }
+  const ICacheConfig& config() const { return cfg_; }
+
+ private:
+  struct Line {
+    uint32_t tag = 0;
+    bool valid = false;
+    uint64_t ready_at = 0;   ///< cycle the refill completes
+    uint64_t last_use = 0;   ///< for LRU
+  };
+  struct Range {
+    uint32_t base, size;
+  };
+
+  std::string name_;
+  ICacheConfig cfg_;
+  unsigned line_shift_;
+  uint32_t sets_;
+  std::vector<Line> lines_;  ///< sets_ x ways
+  std::vector<Range> ranges_;
+  bool enabled_;
+  uint64_t use_clock_ = 0;
+  ICacheStats stats_;
+};
+
+/// The icache control block (FACTS.md C: ENABLE at 0x00 - the runtime writes 0xFFFFFFFF - and
+/// FLUSH at 0x04), at 0x10201400 for the cluster's cache and 0x1B201400 for the FC's.
+class ICacheCtrl final : public Device {
+ public:
+  explicit ICacheCtrl(ICache& cache) : cache_(cache) {}
+  const char* name() const override { return "icache control"; }
+  uint32_t read(uint32_t offset, unsigned size, const Initiator& who) override;
+  void write(uint32_t offset, uint32_t value, unsigned size, const Initiator& who) override;
+
+ private:
+  ICache& cache_;
+};
+
+}  // namespace gap8::memory
