@@ -23,26 +23,37 @@ namespace {
 
 constexpr uint64_t kDefaultMaxCycles = 10'000'000'000ull;
 
-void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r,
-                   double host_s) {
-  const soc::Gap8Soc& soc_const = soc;
-  const sim::CoreStats& s = soc.fc().stats();
+void print_core_row(const sim::Core& c) {
+  const sim::CoreStats& s = c.stats();
+  uint64_t active = s.cycles() - s.sleep;
+  fmt::print("{:<5} {:>12} {:>12} {:>6.3f} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", c.name(),
+             s.instructions, active,
+             active ? static_cast<double>(s.instructions) / static_cast<double>(active) : 0.0,
+             s.load_use, s.branch + s.jump, s.multicycle + s.misaligned, s.memory, s.imiss,
+             s.tcdm_conflict, s.elw, s.sleep);
+}
+
+void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
+  const soc::SocConfig& cfg = soc.config();
   double mips = host_s > 0 ? static_cast<double>(r.instructions) / host_s / 1e6 : 0.0;
   fmt::print("--- gap8sim summary ---\n");
-  fmt::print("program          {}\n", soc_const.program().path);
+  fmt::print("program          {}\n", soc.program().path);
   if (r.reason == soc::StopReason::kExit)
     fmt::print("exit status      {}\n", r.exit_status);
   else
     fmt::print("stopped          cycle limit reached\n");
-  fmt::print("FC cycles        {}\n", r.fc_cycles);
-  fmt::print("FC instructions  {}\n", r.instructions);
-  fmt::print("FC IPC           {:.3f}\n",
-             r.fc_cycles ? static_cast<double>(r.instructions) / static_cast<double>(r.fc_cycles) : 0.0);
-  fmt::print("simulated time   {:.3f} us at FC {} MHz\n", r.simulated_us, soc_const.config().fc_mhz);
-  fmt::print("FC cycles by cause: issue {}, load-use {}, branch {}, jump {}, multi-cycle {}, "
-             "misaligned {}, memory latency {}, sleep {}\n",
-             s.instructions, s.load_use, s.branch, s.jump, s.multicycle, s.misaligned, s.memory, s.sleep);
-  fmt::print("loads {}, stores {}, branches {} ({} taken)\n", s.loads, s.stores, s.branches,
+  fmt::print("simulated time   {:.3f} us (FC {} MHz: {} cycles; cluster {} MHz: {} cycles)\n",
+             r.simulated_us, cfg.fc_mhz, r.fc_cycles, cfg.cl_mhz, r.cluster_cycles);
+  fmt::print("instructions     {} (FC {}, cluster {})\n", r.instructions, r.fc_instructions,
+             r.cluster_instructions);
+  fmt::print("{:<5} {:>12} {:>12} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "core",
+             "instr", "active cyc", "IPC", "load-use", "br/jump", "multicyc", "memory", "icache",
+             "tcdm", "elw", "asleep");
+  print_core_row(soc.fc());
+  for (unsigned c = 0; c < soc.cluster().cores(); ++c)
+    if (soc.cluster().core(c).stats().instructions != 0) print_core_row(soc.cluster().core(c));
+  const sim::CoreStats& s = soc.fc().stats();
+  fmt::print("FC loads {}, stores {}, branches {} ({} taken)\n", s.loads, s.stores, s.branches,
              s.taken_branches);
   fmt::print("host time        {:.3f} s ({:.1f} MIPS)\n", host_s, mips);
 }
@@ -161,8 +172,9 @@ int run(int argc, char** argv) {
   if (vm.count("summary")) print_summary(soc, r, host_s);
   std::fflush(stdout);
   if (r.reason == soc::StopReason::kCycleLimit) {
-    spdlog::error("cycle limit reached: {} FC cycles (PC 0x{:08x}); raise it with --max-cycles",
-                  r.fc_cycles, soc.fc().hart().pc);
+    spdlog::error("cycle limit of {} FC cycles reached (stopped at FC cycle {}, PC 0x{:08x}); raise it "
+                  "with --max-cycles",
+                  max_cycles, r.fc_cycles, soc.fc().hart().pc);
     return static_cast<int>(ExitCode::kCycleLimit);
   }
   return static_cast<int>(r.exit_status & 0xFF);

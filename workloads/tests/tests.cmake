@@ -17,7 +17,7 @@ gap8_test(illegal_insn     EXIT 70 SOURCES illegal_insn.S
 # The limit is checked between instructions: the 2-cycle `j .` ends at the limit or one past it,
 # depending on the parity of the start-up code's cycles.
 gap8_test(runaway          EXIT 124 SOURCES runaway.S ARGS --max-cycles 100000
-          STDERR "cycle limit reached: 10000[01] FC cycles")
+          STDERR "cycle limit of 100000 FC cycles reached")
 gap8_test(xpulp_builtins   EXIT 0       SOURCES xpulp_builtins.c)
 gap8_test(xpulp_hwloop     EXIT 0       SOURCES xpulp_hwloop.c)
 gap8_test(xpulp_matmul     EXIT 0       SOURCES xpulp_matmul.c)
