@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev
   libelf-dev
   gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf
+  python3-onnx python3-numpy
 )
 
 missing=()

@@ -1,0 +1,217 @@
+// dronet_ref: host reference of the integer PULP-Dronet V2 network (NEMO/DORY variant), written from
+// the ONNX graph (tools/dronet/convert.py documents it), independently of the GAP8 kernels in
+// workloads/dronet/. It runs the 15 DORY layers in plain loops on HWC tensors and prints, per
+// layer, the checksum that the GAP8 program prints (the same line format), so the two can be diffed.
+//
+//   dronet_ref WEIGHTS.bin INPUT(.pgm|.txt) [--golden DIR] [--dump N]
+//
+// --golden DIR compares every layer with DIR/out_layerN.txt bit for bit (exit 1 on a difference).
+// --dump N prints layer N's values, one per line, in the golden files' format.
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dronet_model.h"
+
+namespace {
+
+struct Tensor {
+  int h = 0, w = 0, c = 0;
+  std::vector<int32_t> v;  // HWC
+  Tensor(int h_, int w_, int c_) : h(h_), w(w_), c(c_), v(static_cast<size_t>(h_) * w_ * c_) {}
+  int32_t& at(int y, int x, int ch) { return v[(static_cast<size_t>(y) * w + x) * c + ch]; }
+  int32_t at(int y, int x, int ch) const { return v[(static_cast<size_t>(y) * w + x) * c + ch]; }
+};
+
+std::vector<uint8_t> image;
+
+template <typename T>
+T load(uint32_t offset, size_t index) {
+  T value;
+  std::memcpy(&value, image.data() + offset + index * sizeof(T), sizeof(T));
+  return value;
+}
+
+// Convolution + requantization: clip_u8((kappa' * acc + lambda') >> 24), int64, per output channel.
+Tensor conv(const Tensor& in, int cout, int k, int stride, int pad, uint32_t w_off, uint32_t kappa_off,
+            uint32_t lambda_off) {
+  const int ho = (in.h + 2 * pad - k) / stride + 1, wo = (in.w + 2 * pad - k) / stride + 1;
+  const int kk = k * k * in.c, k4 = (kk + 3) / 4 * 4;
+  Tensor out(ho, wo, cout);
+  for (int y = 0; y < ho; ++y)
+    for (int x = 0; x < wo; ++x)
+      for (int co = 0; co < cout; ++co) {
+        int64_t acc = 0;
+        for (int ky = 0; ky < k; ++ky)
+          for (int kx = 0; kx < k; ++kx) {
+            const int iy = y * stride - pad + ky, ix = x * stride - pad + kx;
+            if (iy < 0 || iy >= in.h || ix < 0 || ix >= in.w) continue;
+            for (int ci = 0; ci < in.c; ++ci)
+              acc += in.at(iy, ix, ci) *
+                     static_cast<int64_t>(load<int8_t>(w_off, static_cast<size_t>(co) * k4 + (ky * k + kx) * in.c + ci));
+          }
+        const int64_t q = (load<int64_t>(kappa_off, co) * acc + load<int64_t>(lambda_off, co)) >> DRONET_REQ_SHIFT;
+        out.at(y, x, co) = static_cast<int32_t>(q < 0 ? 0 : q > 255 ? 255 : q);
+      }
+  return out;
+}
+
+Tensor maxpool2(const Tensor& in) {
+  Tensor out(in.h / 2, in.w / 2, in.c);
+  for (int y = 0; y < out.h; ++y)
+    for (int x = 0; x < out.w; ++x)
+      for (int ch = 0; ch < in.c; ++ch) {
+        int32_t m = in.at(2 * y, 2 * x, ch);
+        m = std::max({m, in.at(2 * y, 2 * x + 1, ch), in.at(2 * y + 1, 2 * x, ch), in.at(2 * y + 1, 2 * x + 1, ch)});
+        out.at(y, x, ch) = m;
+      }
+  return out;
+}
+
+// The graph's add: floor((a * 32 + b * 32) / 32); the last one is followed by a clip to 0..255.
+// The first two have no clip in the graph: a result above 255 would not fit the uint8 activation,
+// so it is reported as an error rather than silently wrapped.
+Tensor add(const Tensor& a, const Tensor& b, bool clip) {
+  Tensor out(a.h, a.w, a.c);
+  for (size_t i = 0; i < a.v.size(); ++i) {
+    int64_t s = (static_cast<int64_t>(a.v[i]) * DRONET_ADD_MUL1 + static_cast<int64_t>(b.v[i]) * DRONET_ADD_MUL2) >>
+                DRONET_ADD_SHIFT;
+    if (clip) s = s > 255 ? 255 : s;
+    if (s > 255) throw std::runtime_error("add result above 255 in an unclipped add");
+    out.v[i] = static_cast<int32_t>(s);
+  }
+  return out;
+}
+
+Tensor linear(const Tensor& in, int nout, uint32_t w_off) {
+  Tensor out(1, 1, nout);
+  for (int o = 0; o < nout; ++o) {
+    int32_t acc = 0;
+    for (size_t i = 0; i < in.v.size(); ++i) acc += in.v[i] * load<int8_t>(w_off, o * in.v.size() + i);
+    out.v[o] = acc;
+  }
+  return out;
+}
+
+// Order-independent checksum (the GAP8 program sums it over tiles): sum of v[i] * (i * 2654435761 | 1)
+// mod 2^32. The multipliers are odd, so any single wrong value changes it.
+uint32_t checksum(const Tensor& t) {
+  uint32_t s = 0;
+  for (size_t i = 0; i < t.v.size(); ++i) s += static_cast<uint32_t>(t.v[i]) * ((static_cast<uint32_t>(i) * 2654435761u) | 1u);
+  return s;
+}
+
+std::vector<double> read_text(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open " + path);
+  std::vector<double> v;
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    v.push_back(std::strtod(line.c_str(), nullptr));
+  }
+  return v;
+}
+
+Tensor read_input(const std::string& path) {
+  Tensor t(200, 200, 1);
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".txt") {
+    auto v = read_text(path);
+    if (v.size() != t.v.size()) throw std::runtime_error(path + ": expected 40000 values");
+    for (size_t i = 0; i < v.size(); ++i) t.v[i] = static_cast<int32_t>(v[i]);
+    return t;
+  }
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot open " + path);
+  std::string magic;
+  int w = 0, h = 0, maxval = 0;
+  auto skip = [&] {
+    while (f >> std::ws && f.peek() == '#') f.ignore(1 << 20, '\n');
+  };
+  f >> magic;
+  skip();
+  f >> w;
+  skip();
+  f >> h;
+  skip();
+  f >> maxval;
+  f.get();
+  if (magic != "P5" || w != 200 || h != 200 || maxval != 255) throw std::runtime_error(path + ": not a 200x200 8-bit P5 PGM");
+  std::vector<char> px(40000);
+  if (!f.read(px.data(), px.size())) throw std::runtime_error(path + ": short PGM");
+  for (size_t i = 0; i < px.size(); ++i) t.v[i] = static_cast<uint8_t>(px[i]);
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << "usage: dronet_ref WEIGHTS.bin INPUT(.pgm|.txt) [--golden DIR] [--dump N]\n";
+    return 64;
+  }
+  std::string golden;
+  int dump = -1;
+  for (int i = 3; i + 1 < argc; i += 2) {
+    std::string opt = argv[i];
+    if (opt == "--golden") golden = argv[i + 1];
+    else if (opt == "--dump") dump = std::atoi(argv[i + 1]);
+    else {
+      std::cerr << "unknown option " << opt << "\n";
+      return 64;
+    }
+  }
+  try {
+    std::ifstream wf(argv[1], std::ios::binary);
+    image.assign(std::istreambuf_iterator<char>(wf), {});
+    if (image.size() != DRONET_WEIGHTS_SIZE) throw std::runtime_error("weight image size differs from dronet_model.h");
+    const Tensor x = read_input(argv[2]);
+
+    std::vector<Tensor> L;
+    L.push_back(conv(x, 32, 5, 2, 2, DRONET_L0_W, DRONET_L0_KAPPA, DRONET_L0_LAMBDA));
+    L.push_back(maxpool2(L[0]));
+    L.push_back(conv(L[1], 32, 3, 2, 1, DRONET_L2_W, DRONET_L2_KAPPA, DRONET_L2_LAMBDA));
+    L.push_back(conv(L[2], 32, 3, 1, 1, DRONET_L3_W, DRONET_L3_KAPPA, DRONET_L3_LAMBDA));
+    L.push_back(conv(L[1], 32, 1, 2, 0, DRONET_L4_W, DRONET_L4_KAPPA, DRONET_L4_LAMBDA));
+    L.push_back(add(L[3], L[4], false));
+    L.push_back(conv(L[5], 64, 3, 2, 1, DRONET_L6_W, DRONET_L6_KAPPA, DRONET_L6_LAMBDA));
+    L.push_back(conv(L[6], 64, 3, 1, 1, DRONET_L7_W, DRONET_L7_KAPPA, DRONET_L7_LAMBDA));
+    L.push_back(conv(L[5], 64, 1, 2, 0, DRONET_L8_W, DRONET_L8_KAPPA, DRONET_L8_LAMBDA));
+    L.push_back(add(L[7], L[8], false));
+    L.push_back(conv(L[9], 128, 3, 2, 1, DRONET_L10_W, DRONET_L10_KAPPA, DRONET_L10_LAMBDA));
+    L.push_back(conv(L[10], 128, 3, 1, 1, DRONET_L11_W, DRONET_L11_KAPPA, DRONET_L11_LAMBDA));
+    L.push_back(conv(L[9], 128, 1, 2, 0, DRONET_L12_W, DRONET_L12_KAPPA, DRONET_L12_LAMBDA));
+    L.push_back(add(L[11], L[12], true));
+    L.push_back(linear(L[13], 2, DRONET_L14_W));
+
+    int bad_layers = 0;
+    for (size_t i = 0; i < L.size(); ++i) {
+      std::printf("layer %2zu checksum 0x%08x\n", i, checksum(L[i]));
+      if (!golden.empty()) {
+        auto g = read_text(golden + "/out_layer" + std::to_string(i) + ".txt");
+        size_t bad = g.size() == L[i].v.size() ? 0 : g.size() + 1;
+        for (size_t j = 0; j < g.size() && j < L[i].v.size(); ++j) bad += g[j] != L[i].v[j];
+        if (bad) {
+          std::fprintf(stderr, "layer %zu: %zu values differ from the golden file\n", i, bad);
+          ++bad_layers;
+        }
+      }
+    }
+    std::printf("output steering %d collision %d\n", L[14].v[0], L[14].v[1]);
+    if (dump >= 0 && dump < static_cast<int>(L.size()))
+      for (int32_t v : L[dump].v) std::printf("%d.000,\\\n", v);
+    if (!golden.empty()) std::fprintf(stderr, "%s: %d of 15 layers differ from %s\n", bad_layers ? "FAIL" : "PASS", bad_layers, golden.c_str());
+    return bad_layers ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "dronet_ref: " << e.what() << "\n";
+    return 66;
+  }
+}
