@@ -22,3 +22,17 @@ if(GAP8SIM_BUILD_TESTS)
     endif()
   endif()
 endif()
+
+# The GAP8 program on the simulator: every layer's checksum equals the reference's (on the golden
+# input, which the reference checks against the golden files, and on two real frames).
+if(GAP8SIM_BUILD_TESTS AND GAP8SIM_HAVE_WORKLOADS)
+  function(dronet_sim_test name elf input)
+    add_test(NAME dronet.${name}
+      COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> -DELF=${GAP8SIM_WORKLOADS_DIR}/dronet/${elf}
+              -DREF=$<TARGET_FILE:dronet_ref> -DWEIGHTS=${DRONET_DIR}/generated/dronet_weights.bin
+              -DINPUT=${input} ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dronet_test.cmake)
+  endfunction()
+  dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int)
+  dronet_sim_test(gap8_frame1 dronet_frame1.elf ${DRONET_DIR}/frames/frame_1.pgm)
+  dronet_sim_test(gap8_frame5 dronet_frame5.elf ${DRONET_DIR}/frames/frame_5.pgm)
+endif()

@@ -169,9 +169,9 @@ static void run_conv(const conv_layer_t *L)
     }
     perf_end(L->layer);
     if (L->fuse_pool)
-        checksum_add(1, L->out, 1, ho / 2 * wo / 2 * L->cout, 0, 0, 0);
+        checksum_add(1, L->out, ho / 2, wo / 2 * L->cout, wo / 2 * L->cout, 0, (uint32_t)(wo / 2 * L->cout));
     else
-        checksum_add(L->layer, L->out, 1, ho * wo * L->cout, 0, 0, 0);
+        checksum_add(L->layer, L->out, ho, wo * L->cout, wo * L->cout, 0, (uint32_t)(wo * L->cout));
 }
 
 /* out = a + b as the graph's adds, in row tiles of th rows (L1: a | b | out). */
@@ -190,7 +190,7 @@ static void run_add(int layer, const uint8_t *a, const uint8_t *b, uint8_t *out,
         gap8_team_barrier();
     }
     perf_end(layer);
-    checksum_add(layer, out, 1, h * rb, 0, 0, 0);
+    checksum_add(layer, out, h, rb, rb, 0, (uint32_t)rb);
 }
 
 static void run_linear(const uint8_t *in)

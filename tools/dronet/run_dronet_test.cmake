@@ -1,0 +1,22 @@
+# Runs dronet.elf on gap8sim and dronet_ref on the same input; their checksum lines (15 layers) and
+# output line must be equal. With GOLDEN, dronet_ref also checks every layer against the golden files.
+#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] -P ...
+set(ref_args ${WEIGHTS} ${INPUT})
+if(DEFINED GOLDEN)
+  list(APPEND ref_args --golden ${GOLDEN})
+endif()
+execute_process(COMMAND ${REF} ${ref_args} OUTPUT_VARIABLE ref_out ERROR_VARIABLE ref_err RESULT_VARIABLE ref_rc)
+if(NOT ref_rc EQUAL 0)
+  message(FATAL_ERROR "dronet_ref failed (${ref_rc}):\n${ref_err}")
+endif()
+execute_process(COMMAND ${SIM} ${ELF} OUTPUT_VARIABLE sim_out ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc TIMEOUT 120)
+if(NOT sim_rc EQUAL 0)
+  message(FATAL_ERROR "gap8sim ${ELF} exited with ${sim_rc}:\n${sim_out}\n${sim_err}")
+endif()
+string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9]+ collision [-0-9]+)" want "${ref_out}")
+string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9]+ collision [-0-9]+)" got "${sim_out}")
+list(LENGTH want n)
+if(NOT n EQUAL 16 OR NOT "${got}" STREQUAL "${want}")
+  message(FATAL_ERROR "GAP8 run differs from dronet_ref\n--- gap8sim ---\n${sim_out}\n--- dronet_ref ---\n${ref_out}")
+endif()
+message(STATUS "${sim_out}")
