@@ -62,6 +62,11 @@ add_library(libgap8sim STATIC
   sim/core/perf_counters.cpp
   sim/core/timing.cpp
   sim/elf_loader.cpp
+  sim/profile/budget.cpp
+  sim/profile/json.cpp
+  sim/profile/profiler.cpp
+  sim/profile/region_device.cpp
+  sim/profile/report.cpp
   sim/symbols.cpp
   sim/trace.cpp
   sim/soc/apb_soc_ctrl.cpp
@@ -82,7 +87,7 @@ target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_o
 # Installation: the library, its headers and a CMake package (find_package(gap8sim)).
 install(TARGETS libgap8sim EXPORT gap8simTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gap8sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir isa memory sim sim/core sim/soc cluster)
+foreach(dir isa memory sim sim/core sim/profile sim/soc cluster)
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/${dir})
 endforeach()

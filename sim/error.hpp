@@ -18,6 +18,7 @@ enum class ExitCode : int {
   kNoInput = 66,     ///< the program file cannot be opened
   kGuestFault = 70,  ///< illegal instruction, unmapped access, ebreak with no debugger
   kDeadlock = 71,    ///< every core asleep with nothing pending
+  kOverBudget = 75,  ///< a cycle budget of --budget was exceeded
   kCycleLimit = 124  ///< --max-cycles reached (as timeout(1) does)
 };
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "isa/insn.hpp"
+#include "sim/observer.hpp"
 
 namespace gap8::sim {
 
@@ -24,10 +25,10 @@ struct TraceFilter {
   uint64_t cycle_lo = 0, cycle_hi = UINT64_MAX;
 };
 
-class Tracer {
+class Tracer final : public RetireObserver {
  public:
   Tracer(std::FILE* out, const SymbolTable* symbols, TraceFilter filter = {});
-  void retire(const Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles);
+  void retire(const Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) override;
   uint64_t lines() const { return lines_; }
 
  private:

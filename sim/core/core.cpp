@@ -23,6 +23,8 @@ Core::Core(std::string name, uint32_t hartid, memory::AddressSpace& view,
 
 Core::~Core() = default;
 
+void Core::set_tracer(Tracer* t) { tracer_ = t; }
+
 void Core::count_external(bool is_load, uint32_t cycles) {
   stats_.memory += cycles;
   if (is_load) {
@@ -32,6 +34,17 @@ void Core::count_external(bool is_load, uint32_t cycles) {
     ++stats_.ext_stores;
     stats_.ext_store_cycles += cycles;
   }
+}
+
+// A refunded store (refund_store()): its device latency is dropped, and the issue cycle and the
+// instruction counts that step_inline adds after this are taken back now, so that they net zero.
+void Core::take_refund(const isa::DecodedInsn& d) {
+  refund_ = false;
+  view_.take_stall_cycles();
+  --hart_.cycle;
+  --hart_.instret;
+  --stats_.instructions;
+  stats_.compressed -= d.len == 2;
 }
 
 void Core::reset(uint32_t pc) {
@@ -98,6 +111,10 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
     case TimingClass::kLoad:
     case TimingClass::kStore: {
       bool is_load = d.timing_class == static_cast<uint8_t>(TimingClass::kLoad);
+      if (refund_) [[unlikely]] {
+        take_refund(d);
+        return 0;
+      }
       if (is_load) {
         ++stats_.loads;
         load_rd_mask_ = d.writes & isa::reg_bit(d.rd);

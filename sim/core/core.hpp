@@ -23,6 +23,7 @@
 namespace gap8::sim {
 
 class Tracer;
+class RetireObserver;
 class PerfCounters;
 
 /// Where a core's cycles went. Every cycle is in exactly one bucket: cycles == sum of the buckets.
@@ -71,7 +72,9 @@ class Core {
 
   void reset(uint32_t pc);
   void set_state(CoreState s) { state_ = s; }
-  void set_tracer(Tracer* t) { tracer_ = t; }
+  void set_tracer(Tracer* t);
+  /// Any observer of retired instructions (the tracer, the profiler); nullptr: the fast loop.
+  void set_observer(RetireObserver* o) { tracer_ = o; }
   /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra).
   void set_icache(memory::ICache* c) {
     icache_ = c;
@@ -98,6 +101,12 @@ class Core {
   /// Wakes a sleeping core so that it issues again at `cycle` (its clock jumps there; the gap is
   /// sleep). A core already running is not affected.
   void wake(uint64_t cycle);
+  /// Called by a device during the current store (the profiler's region markers,
+  /// sim/profile/region_device.hpp): the store is free. It adds no cycle to the core's clock and
+  /// no count to its statistics (not even an instruction), as if it were not in the program; stalls
+  /// that instructions around it cause (an icache refill of its line, a load-use on its operands)
+  /// stay. Taken in dynamic_cost, where every store goes, so the fast path carries no test.
+  void refund_store() { refund_ = true; }
   /// Adds stall cycles decided outside the core (a lost TCDM arbitration).
   void stall(uint64_t cycles, uint64_t CoreStats::*bucket) {
     hart_.cycle += cycles;
@@ -121,6 +130,7 @@ class Core {
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
   void hwloop_step(uint32_t pc);
   void count_external(bool is_load, uint32_t cycles);
+  void take_refund(const isa::DecodedInsn& d);
   [[noreturn]] void fault(const std::string& what) const;
 
   std::string name_;
@@ -131,7 +141,7 @@ class Core {
   CoreStats stats_;
   std::unique_ptr<PerfCounters> perf_;
   CoreState state_ = CoreState::kOff;
-  Tracer* tracer_ = nullptr;
+  RetireObserver* tracer_ = nullptr;
   memory::ICache* icache_ = nullptr;
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
   uint64_t until_ = 0;
@@ -149,6 +159,7 @@ class Core {
   uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
   bool redirect_unaligned_ = false;  ///< previous instruction jumped to a 2-byte aligned target
   bool blocked_ = false;             ///< set by block() during the current instruction
+  bool refund_ = false;              ///< set by refund_store() during the current store
 };
 
 }  // namespace gap8::sim

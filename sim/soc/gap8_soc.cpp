@@ -50,6 +50,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_view_.map_ram(kRomBase, kRomSize, rom_, 0, lat.fc_rom, "ROM");
   fc_view_.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.fc_periph, "APB SoC control");
   fc_view_.map_device(kStdoutBase, kStdoutSize, stdout_, lat.fc_periph, "stdout");
+  fc_view_.map_device(profile::kRegionBase, profile::kRegionSize, region_dev_, lat.fc_periph, "profile regions");
   cluster_->map_into_external(fc_view_, lat.fc_l1);
   fc_view_.set_initiator({0, kFcHartId});
 
@@ -62,6 +63,8 @@ Gap8Soc::Gap8Soc(SocConfig config)
     v.map_ram(kRomBase, kRomSize, rom_, 0, lat.cl_soc, "ROM");
     v.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.cl_soc, "APB SoC control");
     v.map_device(kStdoutBase, kStdoutSize, stdout_, lat.cl_soc, "stdout");
+    v.map_device(profile::kRegionBase, profile::kRegionSize, region_dev_, lat.cl_soc, "profile regions");
+    region_dev_.attach(static_cast<int>(c) + 1, &cluster_->core(c), &v);
     cluster_->core(c).hart().illegal_traps = config_.illegal_traps;
   }
 
@@ -73,6 +76,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_->set_icache(&fc_icache_);
   fc_->hart().illegal_traps = config_.illegal_traps;
   fc_eu_.attach({fc_.get()});
+  region_dev_.attach(0, fc_.get(), &fc_view_);
 
   // Clock-domain crossings: the FC's clock in cluster cycles and back.
   cluster_->set_external_clock([this] { return fc_ps() / cl_period_ps_; });

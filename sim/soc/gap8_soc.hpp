@@ -24,6 +24,7 @@
 #include "sim/core/decode_cache.hpp"
 #include "sim/core/timing.hpp"
 #include "sim/elf_loader.hpp"
+#include "sim/profile/region_device.hpp"
 #include "sim/soc/apb_soc_ctrl.hpp"
 #include "sim/soc/memory_map.hpp"
 #include "sim/soc/stdout_device.hpp"
@@ -76,6 +77,8 @@ class Gap8Soc {
   const sim::LoadedProgram& program() const { return program_; }
   const SocConfig& config() const { return config_; }
   memory::Ram& l2() { return l2_; }
+  /// The profiler's region markers (sim/profile/region_device.hpp); a profiler listens here.
+  profile::RegionDevice& region_device() { return region_dev_; }
 
   void set_tracer(sim::Tracer* t);
 
@@ -95,6 +98,7 @@ class Gap8Soc {
   std::vector<std::unique_ptr<sim::DecodeCache>> code_caches_;
   StdoutDevice stdout_;
   ApbSocCtrl apb_soc_ctrl_;
+  profile::RegionDevice region_dev_;
   cluster::EventUnit fc_eu_;
   memory::ICache fc_icache_;
   memory::ICacheCtrl fc_icache_ctrl_{fc_icache_};

@@ -12,6 +12,10 @@
 #include <memory>
 
 #include "sim/error.hpp"
+#include "sim/observer.hpp"
+#include "sim/profile/budget.hpp"
+#include "sim/profile/profiler.hpp"
+#include "sim/profile/report.hpp"
 #include "sim/soc/gap8_soc.hpp"
 #include "sim/trace.hpp"
 #include "sim/version.hpp"
@@ -22,6 +26,28 @@ using namespace gap8;
 namespace {
 
 constexpr uint64_t kDefaultMaxCycles = 10'000'000'000ull;
+
+/// Both the instruction tracer and the profiler watch retired instructions.
+class TeeObserver final : public sim::RetireObserver {
+ public:
+  TeeObserver(sim::RetireObserver* a, sim::RetireObserver* b) : a_(a), b_(b) {}
+  void retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) override {
+    a_->retire(c, d, pc, cycles);
+    b_->retire(c, d, pc, cycles);
+  }
+
+ private:
+  sim::RetireObserver* a_;
+  sim::RetireObserver* b_;
+};
+
+bool write_file(const std::string& path, const std::string& text, const char* what) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (f != nullptr && std::fclose(f) != 0) ok = false;
+  if (!ok) spdlog::error("cannot write {} {}", what, path);
+  return ok;
+}
 
 void print_core_row(const sim::Core& c) {
   const sim::CoreStats& s = c.stats();
@@ -61,6 +87,8 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
 int run(int argc, char** argv) {
   po::options_description opts("Options");
   std::string trace_path, trace_core, log_level = "warn";
+  std::string report_json_path, report_csv_path, timeline_path, budget_path, junit_path;
+  unsigned top_functions = 0;
   std::vector<std::string> timing_overrides;
   uint64_t max_cycles = kDefaultMaxCycles;
   double fc_mhz = 50.0;
@@ -73,7 +101,17 @@ int run(int argc, char** argv) {
       ("trace", po::value<std::string>(&trace_path),
        "write an instruction trace to FILE ('-' for stdout)")
       ("trace-core", po::value<std::string>(&trace_core), "trace only this core (FC, CL0..CL7)")
-      ("summary", "print instructions, cycles, stalls and simulated time at the end")
+      ("summary", "print instructions, cycles, stalls and simulated time at the end (and the profile)")
+      ("profile", "print the profile: regions marked by the program with their stall split")
+      ("profile-functions", po::value<unsigned>(&top_functions)->implicit_value(20),
+       "attribute cycles to ELF functions (inclusive, exclusive, per core); print the top N (20)")
+      ("report-json", po::value<std::string>(&report_json_path), "write the profile as JSON (README: Profiling)")
+      ("report-csv", po::value<std::string>(&report_csv_path), "write the profile as CSV")
+      ("timeline", po::value<std::string>(&timeline_path),
+       "write a Chrome/Perfetto trace-event JSON timeline (regions, sleep)")
+      ("budget", po::value<std::string>(&budget_path),
+       "check the cycle budgets of a JSON budget file (exit code 75 when one is exceeded)")
+      ("junit", po::value<std::string>(&junit_path), "write the budget results as JUnit XML")
       ("fc-mhz", po::value<double>(&fc_mhz)->default_value(50.0), "FC clock in MHz (simulated time)")
       ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
       ("timing", po::value<std::vector<std::string>>(&timing_overrides)->composing(),
@@ -101,7 +139,7 @@ int run(int argc, char** argv) {
               << "on gap8sim's stdout and gap8sim exits with the program's exit status.\n\n"
               << opts << "\nExit codes: the program's status, or 64 usage, 65 bad ELF, 66 cannot\n"
               << "open the file, 70 guest fault (illegal instruction, unmapped access, ebreak),\n"
-              << "71 deadlock, 124 cycle limit.\n";
+              << "71 deadlock, 75 cycle budget exceeded, 124 cycle limit.\n";
     return 0;
   }
   if (vm.count("version")) {
@@ -143,6 +181,20 @@ int run(int argc, char** argv) {
   cfg.fc_mhz = fc_mhz;
   cfg.illegal_traps = vm.count("trap-illegal") != 0;
 
+  if (!junit_path.empty() && budget_path.empty()) {
+    spdlog::error("--junit needs --budget");
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  std::vector<profile::Budget> budgets;
+  if (!budget_path.empty()) {
+    try {
+      budgets = profile::load_budgets(budget_path);
+    } catch (const profile::BudgetError& e) {
+      spdlog::error("bad budget file: {}", e.what());
+      return static_cast<int>(ExitCode::kBadInput);
+    }
+  }
+
   soc::Gap8Soc soc(cfg);
   const auto& prog = soc.load(vm["program"].as<std::string>());
   spdlog::info("loaded {}: {} segments, {} bytes, entry 0x{:08x}, {} symbols", prog.path,
@@ -163,13 +215,55 @@ int run(int argc, char** argv) {
     sim::TraceFilter filter;
     filter.core = trace_core;
     tracer = std::make_unique<sim::Tracer>(f, &prog.symbols, filter);
-    soc.set_tracer(tracer.get());
+  }
+
+  // The profiler: on when any of its outputs is asked for. Regions cost nothing per instruction;
+  // functions and the timeline's sleep periods watch every instruction (the traced loop).
+  std::unique_ptr<profile::Profiler> profiler;
+  bool want_profile = vm.count("summary") || vm.count("profile") || vm.count("profile-functions") ||
+                      !report_json_path.empty() || !report_csv_path.empty() || !timeline_path.empty() ||
+                      !budget_path.empty();
+  if (want_profile) {
+    profile::ProfilerOptions po;
+    po.functions = vm.count("profile-functions") != 0;
+    po.timeline = !timeline_path.empty();
+    profiler = std::make_unique<profile::Profiler>(soc, po);
+  }
+  std::unique_ptr<TeeObserver> tee;
+  sim::RetireObserver* observer = tracer.get();
+  if (profiler && profiler->wants_retire()) {
+    if (observer != nullptr) {
+      tee = std::make_unique<TeeObserver>(observer, profiler.get());
+      observer = tee.get();
+    } else {
+      observer = profiler.get();
+    }
+  }
+  if (observer != nullptr) {
+    soc.fc().set_observer(observer);
+    for (unsigned c = 0; c < soc.cluster().cores(); ++c) soc.cluster().core(c).set_observer(observer);
   }
 
   auto t0 = std::chrono::steady_clock::now();
   soc::RunResult r = soc.run(max_cycles);
   double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (vm.count("summary")) print_summary(soc, r, host_s);
+  int status = static_cast<int>(r.exit_status & 0xFF);
+  if (profiler) {
+    profiler->finish();
+    for (const std::string& w : profiler->warnings()) spdlog::warn("{}", w);
+    if (vm.count("summary") || vm.count("profile") || vm.count("profile-functions"))
+      fmt::print("{}", profile::report_table(*profiler, r, top_functions));
+    std::fflush(stdout);
+    if (!report_json_path.empty() &&
+        !write_file(report_json_path, profile::report_json(*profiler, soc, r).dump() + "\n", "JSON report"))
+      return static_cast<int>(ExitCode::kUsage);
+    if (!report_csv_path.empty() && !write_file(report_csv_path, profile::report_csv(*profiler, r), "CSV report"))
+      return static_cast<int>(ExitCode::kUsage);
+    if (!timeline_path.empty() &&
+        !write_file(timeline_path, profile::timeline_json(*profiler).dump(0) + "\n", "timeline"))
+      return static_cast<int>(ExitCode::kUsage);
+  }
   std::fflush(stdout);
   if (r.reason == soc::StopReason::kCycleLimit) {
     spdlog::error("cycle limit of {} FC cycles reached (stopped at FC cycle {}, PC 0x{:08x}); raise it "
@@ -177,7 +271,29 @@ int run(int argc, char** argv) {
                   max_cycles, r.fc_cycles, soc.fc().hart().pc);
     return static_cast<int>(ExitCode::kCycleLimit);
   }
-  return static_cast<int>(r.exit_status & 0xFF);
+  if (!budgets.empty()) {
+    std::vector<profile::BudgetResult> results = profile::check_budgets(budgets, *profiler, r);
+    bool missing = false, over = false;
+    for (const profile::BudgetResult& b : results) {
+      if (b.missing) {
+        missing = true;
+        spdlog::error("budget: {}", profile::describe(b));
+      } else if (!b.ok()) {
+        over = true;
+        spdlog::error("budget exceeded: {}", profile::describe(b));
+      } else {
+        spdlog::info("budget: {}", profile::describe(b));
+      }
+    }
+    if (!junit_path.empty() && !write_file(junit_path, profile::junit_xml(results, prog.path), "JUnit file"))
+      return static_cast<int>(ExitCode::kUsage);
+    if (status != 0) return status;
+    if (missing) return static_cast<int>(ExitCode::kBadInput);
+    if (over) return static_cast<int>(ExitCode::kOverBudget);
+    if (vm.count("summary") || vm.count("profile"))
+      fmt::print("budgets          {} held ({})\n", results.size(), budget_path);
+  }
+  return status;
 }
 
 }  // namespace

@@ -1,0 +1,290 @@
+#include "sim/profile/profiler.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/core/timing.hpp"
+#include "sim/error.hpp"
+#include "sim/soc/gap8_soc.hpp"
+#include "sim/symbols.hpp"
+
+namespace gap8::profile {
+
+const std::array<BucketField, 11> kBuckets = {{
+    {"exec", &Breakdown::exec},
+    {"load_use", &Breakdown::load_use},
+    {"branch", &Breakdown::branch},
+    {"jump", &Breakdown::jump},
+    {"multicycle", &Breakdown::multicycle},
+    {"misaligned", &Breakdown::misaligned},
+    {"tcdm_conflict", &Breakdown::tcdm_conflict},
+    {"icache_miss", &Breakdown::icache_miss},
+    {"memory", &Breakdown::memory},
+    {"event_wait", &Breakdown::event_wait},
+    {"sleep", &Breakdown::sleep},
+}};
+
+Breakdown Breakdown::of(const sim::CoreStats& s) {
+  Breakdown b;
+  b.exec = s.instructions;
+  b.load_use = s.load_use;
+  b.branch = s.branch;
+  b.jump = s.jump;
+  b.multicycle = s.multicycle;
+  b.misaligned = s.misaligned;
+  b.tcdm_conflict = s.tcdm_conflict;
+  b.icache_miss = s.imiss;
+  b.memory = s.memory;
+  b.event_wait = s.elw;
+  b.sleep = s.sleep;
+  b.loads = s.loads;
+  b.stores = s.stores;
+  return b;
+}
+
+uint64_t Breakdown::cycles() const {
+  uint64_t c = 0;
+  for (const BucketField& f : kBuckets) c += this->*f.field;
+  return c;
+}
+
+Breakdown& Breakdown::operator+=(const Breakdown& o) {
+  for (const BucketField& f : kBuckets) this->*f.field += o.*f.field;
+  loads += o.loads;
+  stores += o.stores;
+  return *this;
+}
+
+Breakdown Breakdown::operator-(const Breakdown& o) const {
+  Breakdown r = *this;
+  for (const BucketField& f : kBuckets) r.*f.field -= o.*f.field;
+  r.loads -= o.loads;
+  r.stores -= o.stores;
+  return r;
+}
+
+namespace {
+uint64_t period_ps(double mhz) { return static_cast<uint64_t>(std::llround(1e6 / mhz)); }
+}  // namespace
+
+Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
+    : soc_(soc), options_(options), symbols_(soc.program().symbols) {
+  cores_.push_back(&soc.fc());
+  info_.push_back({soc.fc().name(), false, period_ps(soc.config().fc_mhz)});
+  for (unsigned c = 0; c < soc.cluster().cores(); ++c) {
+    cores_.push_back(&soc.cluster().core(c));
+    info_.push_back({soc.cluster().core(c).name(), true, period_ps(soc.config().cl_mhz)});
+  }
+  stacks_.resize(cores_.size());
+  tracks_.resize(cores_.size());
+  soc.region_device().set_listener(this);
+}
+
+Profiler::~Profiler() { soc_.region_device().set_listener(nullptr); }
+
+uint64_t Profiler::now_ps(int core_index) const {
+  return core(core_index).cycle() * info_[core_index].period_ps;
+}
+
+std::vector<Breakdown> Profiler::snapshot(uint64_t t_ps) const {
+  std::vector<Breakdown> s(cores_.size());
+  for (size_t i = 0; i < cores_.size(); ++i) {
+    const sim::Core& c = *cores_[i];
+    s[i] = Breakdown::of(c.stats());
+    if (c.state() == sim::CoreState::kSleeping) {
+      uint64_t t = t_ps / info_[i].period_ps;
+      if (t > c.cycle()) s[i].sleep += t - c.cycle();  // sleep not yet charged
+    }
+  }
+  return s;
+}
+
+void Profiler::region_begin(int core_index, const std::string& name, uint64_t macs) {
+  Open o;
+  o.name = name;
+  o.macs = macs;
+  o.start_ps = now_ps(core_index);
+  o.start_cycle = core(core_index).cycle();
+  o.snap = snapshot(o.start_ps);
+  o.dma = dma_now();
+  stacks_[core_index].push_back(std::move(o));
+}
+
+void Profiler::region_end(int core_index, const std::string& name) {
+  auto& st = stacks_[core_index];
+  if (st.empty())
+    throw GuestFault(fmt::format("profile region '{}' ended on core {}, which has no open region", name,
+                                 info_[core_index].name));
+  if (st.back().name != name)
+    throw GuestFault(fmt::format("profile region '{}' ended on core {} while '{}' is the innermost open "
+                                 "region (regions must nest)",
+                                 name, info_[core_index].name, st.back().name));
+  close(core_index, now_ps(core_index));
+}
+
+void Profiler::close(int core_index, uint64_t t_ps) {
+  auto& st = stacks_[core_index];
+  Open o = std::move(st.back());
+  st.pop_back();
+  std::vector<Breakdown> snap = snapshot(t_ps);
+  DmaBytes dma = dma_now();
+  auto it = by_name_.find(o.name);
+  if (it == by_name_.end()) {
+    it = by_name_.emplace(o.name, regions_.size()).first;
+    RegionStats r;
+    r.name = o.name;
+    r.parent = st.empty() ? "" : st.back().name;
+    r.owner = core_index;
+    r.depth = static_cast<unsigned>(st.size());
+    r.cores.resize(cores_.size());
+    regions_.push_back(std::move(r));
+  }
+  RegionStats& r = regions_[it->second];
+  ++r.calls;
+  uint64_t end_cycle = t_ps / info_[core_index].period_ps;
+  r.cycles += end_cycle - o.start_cycle;
+  r.macs += o.macs;
+  for (size_t i = 0; i < cores_.size(); ++i) r.cores[i] += snap[i] - o.snap[i];
+  r.dma.l2_to_l1 += dma.l2_to_l1 - o.dma.l2_to_l1;
+  r.dma.l1_to_l2 += dma.l1_to_l2 - o.dma.l1_to_l2;
+  if (options_.timeline) events_.push_back({core_index, o.name, "region", o.start_ps, t_ps});
+}
+
+const RegionStats* Profiler::region(const std::string& name) const {
+  auto it = by_name_.find(name);
+  return it == by_name_.end() ? nullptr : &regions_[it->second];
+}
+
+uint64_t Profiler::total_macs() const {
+  uint64_t m = 0;
+  for (const RegionStats& r : regions_)
+    if (r.depth == 0) m += r.macs;
+  return m;
+}
+
+void Profiler::dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, uint64_t bytes, bool to_l1) {
+  if (options_.timeline)
+    events_.push_back({-1 - static_cast<int>(engine), fmt::format("{} {} B", to_l1 ? "L2->L1" : "L1->L2", bytes),
+                       "dma", start_ps, end_ps});
+}
+
+// ---- Per-instruction observation (traced loop only) ----------------------------------------------
+
+const sim::Symbol* Profiler::function_at(CoreTrack& t, uint32_t pc) {
+  if (pc - t.lo < t.hi - t.lo) return t.cur;
+  const sim::Symbol* s = symbols_.find(pc);
+  t.cur = s;
+  if (s != nullptr && s->size != 0 && pc - s->addr < s->size) {
+    t.lo = s->addr;
+    t.hi = s->addr + s->size;
+  } else {
+    t.lo = pc;
+    t.hi = pc + 2;
+  }
+  return s;
+}
+
+void Profiler::enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now) {
+  t.stack.push_back(fn);
+  FnCounters& f = t.fns[fn];
+  ++f.calls;
+  if (f.active++ == 0) f.outer_entry = now;
+}
+
+void Profiler::leave(CoreTrack& t, uint64_t now) {
+  if (t.stack.empty()) return;
+  FnCounters& f = t.fns[t.stack.back()];
+  t.stack.pop_back();
+  if (--f.active == 0) f.inclusive += now - f.outer_entry;
+}
+
+void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle) {
+  uint64_t p = info_[core_index].period_ps;
+  if (!events_.empty()) {
+    TimelineEvent& last = events_.back();
+    if (last.core == core_index && last.category == "sleep" && last.end_ps == start_cycle * p) {
+      last.end_ps = end_cycle * p;
+      return;
+    }
+  }
+  events_.push_back({core_index, "sleep", "sleep", start_cycle * p, end_cycle * p});
+}
+
+void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) {
+  int idx = 0;
+  while (cores_[idx] != &c) ++idx;
+  CoreTrack& t = tracks_[idx];
+  const sim::CoreStats& s = c.stats();
+  uint64_t total = s.cycles();
+  if (options_.timeline && s.sleep != t.last_sleep) {
+    uint64_t issue = c.cycle() - cycles;
+    sleep_event(idx, issue - (s.sleep - t.last_sleep), issue);
+    t.last_sleep = s.sleep;
+  }
+  if (!options_.functions) return;
+  const sim::Symbol* fn = function_at(t, pc);
+  if (!t.started) {
+    t.started = true;
+    enter(t, fn, t.last_cycles);
+  }
+  FnCounters& f = t.fns[fn];
+  f.exclusive += total - t.last_cycles;
+  ++f.instructions;
+  t.last_cycles = total;
+  auto tc = static_cast<sim::TimingClass>(d.timing_class);
+  if (tc == sim::TimingClass::kJal || tc == sim::TimingClass::kJalr) {
+    if (d.rd == 1 || d.rd == 5) {
+      enter(t, symbols_.find(c.hart().npc), total);
+    } else if (tc == sim::TimingClass::kJalr && d.rd == 0 && (d.rs1 == 1 || d.rs1 == 5)) {
+      leave(t, total);
+    }
+  }
+}
+
+void Profiler::finish() {
+  if (finished_) return;
+  finished_ = true;
+  const soc::SocConfig& cfg = soc_.config();
+  (void)cfg;
+  end_ps_ = 0;
+  for (size_t i = 0; i < cores_.size(); ++i) end_ps_ = std::max(end_ps_, now_ps(static_cast<int>(i)));
+  for (size_t i = 0; i < cores_.size(); ++i) {
+    while (!stacks_[i].empty()) {
+      warnings_.push_back(fmt::format("region '{}' on core {} was still open at the end of the run; "
+                                      "closed there",
+                                      stacks_[i].back().name, info_[i].name));
+      close(static_cast<int>(i), end_ps_);
+    }
+  }
+  total_ = snapshot(end_ps_);
+  for (size_t i = 0; i < cores_.size(); ++i) {
+    CoreTrack& t = tracks_[i];
+    uint64_t c = total_[i].cycles();
+    if (options_.timeline && total_[i].sleep > t.last_sleep && t.last_cycles + 0 <= c) {
+      uint64_t end = end_ps_ / info_[i].period_ps;
+      sleep_event(static_cast<int>(i), end - (total_[i].sleep - t.last_sleep), end);
+    }
+    if (options_.functions && t.started) {
+      // Cycles after the last instruction (the final sleep) go to the function it was in.
+      t.fns[t.cur].exclusive += c - t.last_cycles;
+      t.last_cycles = c;
+      while (!t.stack.empty()) leave(t, c);
+    }
+  }
+}
+
+std::vector<FunctionStats> Profiler::functions(unsigned core) const {
+  std::vector<FunctionStats> out;
+  for (const auto& [sym, f] : tracks_[core].fns) {
+    if (f.exclusive == 0 && f.inclusive == 0 && f.instructions == 0) continue;
+    out.push_back({sym != nullptr ? sym->name : "?", f.calls, f.instructions, f.exclusive, f.inclusive});
+  }
+  std::sort(out.begin(), out.end(), [](const FunctionStats& a, const FunctionStats& b) {
+    return a.exclusive != b.exclusive ? a.exclusive > b.exclusive : a.name < b.name;
+  });
+  return out;
+}
+
+}  // namespace gap8::profile

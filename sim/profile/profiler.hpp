@@ -1,0 +1,193 @@
+// The profiler: every simulated cycle of every core attributed to a region (marked by the program,
+// sim/profile/region_device.hpp) or to an ELF function, split by cause.
+//
+// It is an observer and changes no simulated cycle. Regions cost nothing per instruction: at each
+// REGION_BEGIN and REGION_END it snapshots the statistics of every core (sim::CoreStats, whose
+// buckets add up to the core's cycles), and a region's figures are the differences. A core that
+// sleeps at that moment has not yet been charged its sleep (cores count sleep when they wake), so the
+// snapshot adds the sleep up to the marker's time. Function attribution and the timeline's sleep
+// periods need to see each instruction: they use the traced instantiation of the core loop
+// (sim/observer.hpp), so only runs that ask for them pay for them.
+//
+// Clocks: a region's `cycles` are counted on the clock of the core that marked it (its owner). Other
+// cores of the same domain are snapshot at the owner's time, within the length of one of their
+// instructions; cores of the other domain are within one sync quantum (SocConfig::sync_quantum_ps).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "sim/core/core.hpp"
+#include "sim/observer.hpp"
+#include "sim/profile/region_device.hpp"
+
+namespace gap8::soc {
+class Gap8Soc;
+}
+namespace gap8::sim {
+struct Symbol;
+class SymbolTable;
+}  // namespace gap8::sim
+
+namespace gap8::profile {
+
+/// A core's cycles by cause. exec (= instructions: one issue cycle each) plus the stall buckets
+/// add up to cycles(). Mapping from sim::CoreStats: misaligned, memory (L2 and peripheral
+/// latency), event_wait (p.elw overhead), sleep (wfi, event and barrier waits, DMA waits).
+struct Breakdown {
+  uint64_t exec = 0, load_use = 0, branch = 0, jump = 0, multicycle = 0, misaligned = 0,
+           tcdm_conflict = 0, icache_miss = 0, memory = 0, event_wait = 0, sleep = 0;
+  uint64_t loads = 0, stores = 0;
+
+  static Breakdown of(const sim::CoreStats& s);
+  uint64_t cycles() const;
+  uint64_t instructions() const { return exec; }
+  uint64_t active() const { return cycles() - sleep - event_wait; }
+  Breakdown& operator+=(const Breakdown& o);
+  Breakdown operator-(const Breakdown& o) const;
+};
+
+/// The cycle buckets in report order, with their report names.
+struct BucketField {
+  const char* name;
+  uint64_t Breakdown::*field;
+};
+extern const std::array<BucketField, 11> kBuckets;
+
+/// DMA bytes per direction. Hook for dma/: the DMA model provides a counter (set_dma_counters) and
+/// reports each transfer (dma_transfer) for the timeline.
+struct DmaBytes {
+  uint64_t l2_to_l1 = 0, l1_to_l2 = 0;
+};
+
+struct CoreInfo {
+  std::string name;     ///< "FC", "CL0".."CL7"
+  bool cluster = false;
+  uint64_t period_ps = 0;
+};
+
+/// A region aggregated over all its executions (a layer run 3 times: calls = 3).
+struct RegionStats {
+  std::string name;
+  std::string parent;   ///< the enclosing region on the owner's stack, "" at top level
+  int owner = 0;        ///< the core that marked it (index into Profiler::cores())
+  unsigned depth = 0;
+  uint64_t calls = 0;
+  uint64_t cycles = 0;  ///< on the owner's clock, summed over calls
+  uint64_t macs = 0;
+  std::vector<Breakdown> cores;  ///< per core, summed over calls
+  DmaBytes dma;
+};
+
+struct FunctionStats {
+  std::string name;
+  uint64_t calls = 0, instructions = 0, exclusive = 0, inclusive = 0;
+};
+
+struct TimelineEvent {
+  int core = 0;          ///< track: core index, or -1 - engine for a DMA engine
+  std::string name, category;  ///< category: "region", "sleep", "dma"
+  uint64_t start_ps = 0, end_ps = 0;
+};
+
+struct ProfilerOptions {
+  bool functions = false;  ///< attribute cycles to ELF functions (uses the traced loop)
+  bool timeline = false;   ///< record the events of --timeline (sleep periods use the traced loop)
+};
+
+class Profiler final : public RegionListener, public sim::RetireObserver {
+ public:
+  Profiler(soc::Gap8Soc& soc, ProfilerOptions options);
+  Profiler(const Profiler&) = delete;
+  Profiler& operator=(const Profiler&) = delete;
+  ~Profiler() override;
+
+  /// True when the profiler must see every retired instruction (install it as the cores' observer).
+  bool wants_retire() const { return options_.functions || options_.timeline; }
+
+  /// DMA hook: a function that returns the DMA bytes moved so far (snapshot at region markers).
+  void set_dma_counters(std::function<DmaBytes()> f) { dma_counters_ = std::move(f); }
+  /// DMA hook: one transfer, for the timeline (engine 0..n, times in ps).
+  void dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, uint64_t bytes, bool to_l1);
+
+  void region_begin(int core_index, const std::string& name, uint64_t macs) override;
+  void region_end(int core_index, const std::string& name) override;
+  void retire(const sim::Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) override;
+
+  /// After the run: closes regions left open (listed in warnings()) and takes the final snapshot.
+  void finish();
+
+  const std::vector<CoreInfo>& cores() const { return info_; }
+  /// Regions in the order they were first entered.
+  const std::vector<RegionStats>& regions() const { return regions_; }
+  const RegionStats* region(const std::string& name) const;
+  /// The whole run, per core.
+  const std::vector<Breakdown>& total() const { return total_; }
+  /// Sum of the MACs of top-level regions.
+  uint64_t total_macs() const;
+  /// Per core, by exclusive cycles (largest first); empty unless options.functions.
+  std::vector<FunctionStats> functions(unsigned core) const;
+  const std::vector<TimelineEvent>& timeline() const { return events_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  uint64_t end_ps() const { return end_ps_; }
+
+ private:
+  struct Open {
+    std::string name;
+    uint64_t macs = 0;
+    uint64_t start_ps = 0;
+    uint64_t start_cycle = 0;
+    std::vector<Breakdown> snap;
+    DmaBytes dma;
+  };
+  struct Frame {
+    const sim::Symbol* fn;
+  };
+  struct FnCounters {
+    uint64_t calls = 0, instructions = 0, exclusive = 0, inclusive = 0;
+    unsigned active = 0;       ///< frames of this function on the stack (recursion)
+    uint64_t outer_entry = 0;  ///< core cycles when the outermost frame was entered
+  };
+  struct CoreTrack {
+    uint64_t last_cycles = 0;  ///< stats cycles at the previous retire
+    uint64_t last_sleep = 0;
+    bool started = false;
+    const sim::Symbol* cur = nullptr;
+    uint32_t lo = 1, hi = 0;   ///< address range of cur
+    std::vector<const sim::Symbol*> stack;
+    std::unordered_map<const sim::Symbol*, FnCounters> fns;
+  };
+
+  const sim::Core& core(unsigned i) const { return *cores_[i]; }
+  uint64_t now_ps(int core_index) const;
+  std::vector<Breakdown> snapshot(uint64_t t_ps) const;
+  DmaBytes dma_now() const { return dma_counters_ ? dma_counters_() : DmaBytes{}; }
+  void close(int core_index, uint64_t t_ps);
+  const sim::Symbol* function_at(CoreTrack& t, uint32_t pc);
+  void enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now);
+  void leave(CoreTrack& t, uint64_t now);
+  void sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle);
+
+  soc::Gap8Soc& soc_;
+  ProfilerOptions options_;
+  const sim::SymbolTable& symbols_;
+  std::vector<const sim::Core*> cores_;
+  std::vector<CoreInfo> info_;
+  std::vector<std::vector<Open>> stacks_;
+  std::vector<RegionStats> regions_;
+  std::map<std::string, size_t> by_name_;
+  std::vector<Breakdown> total_;
+  std::vector<CoreTrack> tracks_;
+  std::vector<TimelineEvent> events_;
+  std::vector<std::string> warnings_;
+  std::function<DmaBytes()> dma_counters_;
+  uint64_t end_ps_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace gap8::profile

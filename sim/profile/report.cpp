@@ -1,0 +1,296 @@
+#include "sim/profile/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "sim/version.hpp"
+
+namespace gap8::profile {
+
+namespace {
+
+double ratio(uint64_t a, uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+Json stalls_json(const Breakdown& b) {
+  Json s = Json::object();
+  for (const BucketField& f : kBuckets) s.set(f.name, b.*f.field);
+  return s;
+}
+
+Json icache_json(const memory::ICacheConfig& c) {
+  Json j = Json::object();
+  j.set("size_bytes", c.size_bytes);
+  j.set("line_bytes", c.line_bytes);
+  j.set("ways", c.ways);
+  j.set("miss_penalty", c.miss_penalty);
+  return j;
+}
+
+Breakdown region_sum(const RegionStats& r) {
+  Breakdown b;
+  for (unsigned c : region_cores(r)) b += r.cores[c];
+  return b;
+}
+
+}  // namespace
+
+std::vector<unsigned> region_cores(const RegionStats& r) {
+  std::vector<unsigned> out;
+  for (unsigned c = 0; c < r.cores.size(); ++c)
+    if (r.cores[c].exec != 0 || static_cast<int>(c) == r.owner) out.push_back(c);
+  return out;
+}
+
+double imbalance(const Profiler& p, const RegionStats& r) {
+  uint64_t mx = 0, sum = 0, n = 0;
+  for (unsigned c : region_cores(r)) {
+    if (!p.cores()[c].cluster) continue;
+    uint64_t a = r.cores[c].active();
+    mx = std::max(mx, a);
+    sum += a;
+    ++n;
+  }
+  if (n < 2 || mx == 0) return 0.0;
+  return 1.0 - static_cast<double>(sum) / static_cast<double>(n) / static_cast<double>(mx);
+}
+
+Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResult& run) {
+  const soc::SocConfig& cfg = soc.config();
+  Json j = Json::object();
+  j.set("schema", "gap8sim-profile");
+  j.set("version", kReportVersion);
+  j.set("gap8sim_version", kVersion);
+  j.set("program", soc.program().path);
+
+  Json conf = Json::object();
+  conf.set("fc_mhz", cfg.fc_mhz);
+  conf.set("cl_mhz", cfg.cl_mhz);
+  conf.set("cluster_cores", cfg.cluster.cores);
+  conf.set("fc_icache", icache_json(cfg.fc_icache));
+  conf.set("cluster_icache", icache_json(cfg.cluster.icache));
+  conf.set("sync_quantum_ps", cfg.sync_quantum_ps);
+  Json timing = Json::object();
+  for (const auto& e : sim::TimingParams::entries()) timing.set(e.name, cfg.timing.*e.field);
+  conf.set("timing", std::move(timing));
+  Json lat = Json::object();
+  lat.set("fc_tcdm", cfg.latency.fc_tcdm);
+  lat.set("fc_l2", cfg.latency.fc_l2);
+  lat.set("fc_rom", cfg.latency.fc_rom);
+  lat.set("fc_l1", cfg.latency.fc_l1);
+  lat.set("fc_periph", cfg.latency.fc_periph);
+  lat.set("fc_eu", cfg.latency.fc_eu);
+  lat.set("cl_l2", cfg.latency.cl_l2);
+  lat.set("cl_soc", cfg.latency.cl_soc);
+  lat.set("cl_tcdm", cfg.cluster.tcdm_latency);
+  lat.set("cl_periph", cfg.cluster.periph_latency);
+  lat.set("cl_wakeup", cfg.cluster.wakeup_latency);
+  conf.set("latency", std::move(lat));
+  j.set("configuration", std::move(conf));
+
+  Json total = Json::object();
+  uint64_t macs = p.total_macs();
+  uint64_t base = run.cluster_cycles != 0 ? run.cluster_cycles : run.fc_cycles;
+  total.set("exit_status", run.exit_status);
+  total.set("cluster_cycles", run.cluster_cycles);
+  total.set("fc_cycles", run.fc_cycles);
+  total.set("instructions", run.instructions);
+  total.set("macs", macs);
+  total.set("mac_per_cycle", ratio(macs, base));
+  total.set("time_us", run.simulated_us);
+  Breakdown all;
+  for (const Breakdown& b : p.total()) all += b;
+  total.set("stalls", stalls_json(all));
+  j.set("total", std::move(total));
+
+  Json cores = Json::array();
+  for (unsigned c = 0; c < p.cores().size(); ++c) {
+    const Breakdown& b = p.total()[c];
+    if (b.cycles() == 0 && b.exec == 0) continue;
+    Json o = Json::object();
+    o.set("core", p.cores()[c].name);
+    o.set("cycles", b.cycles());
+    o.set("instructions", b.exec);
+    o.set("ipc", ratio(b.exec, b.cycles() - b.sleep));
+    o.set("stalls", stalls_json(b));
+    cores.push(std::move(o));
+  }
+  j.set("cores", std::move(cores));
+
+  Json regions = Json::array();
+  for (const RegionStats& r : p.regions()) {
+    Breakdown sum = region_sum(r);
+    Json o = Json::object();
+    o.set("name", r.name);
+    o.set("parent", r.parent);
+    o.set("owner", p.cores()[r.owner].name);
+    o.set("calls", r.calls);
+    o.set("cycles", r.cycles);
+    o.set("macs", r.macs);
+    o.set("mac_per_cycle", ratio(r.macs, r.cycles));
+    o.set("instructions", sum.exec);
+    o.set("ipc", ratio(sum.exec, r.cycles));
+    o.set("imbalance", imbalance(p, r));
+    o.set("stalls", stalls_json(sum));
+    Json dma = Json::object();
+    dma.set("l2_to_l1_bytes", r.dma.l2_to_l1);
+    dma.set("l1_to_l2_bytes", r.dma.l1_to_l2);
+    o.set("dma", std::move(dma));
+    Json rc = Json::array();
+    for (unsigned c : region_cores(r)) {
+      const Breakdown& b = r.cores[c];
+      Json x = Json::object();
+      x.set("core", p.cores()[c].name);
+      x.set("cycles", b.cycles());
+      x.set("instructions", b.exec);
+      x.set("ipc", ratio(b.exec, b.cycles() - b.sleep));
+      x.set("stalls", stalls_json(b));
+      rc.push(std::move(x));
+    }
+    o.set("cores", std::move(rc));
+    regions.push(std::move(o));
+  }
+  j.set("regions", std::move(regions));
+
+  Json fns = Json::array();
+  for (unsigned c = 0; c < p.cores().size(); ++c) {
+    for (const FunctionStats& f : p.functions(c)) {
+      Json o = Json::object();
+      o.set("core", p.cores()[c].name);
+      o.set("name", f.name);
+      o.set("calls", f.calls);
+      o.set("instructions", f.instructions);
+      o.set("exclusive_cycles", f.exclusive);
+      o.set("inclusive_cycles", f.inclusive);
+      fns.push(std::move(o));
+    }
+  }
+  j.set("functions", std::move(fns));
+  std::vector<std::string> w = p.warnings();
+  Json warnings = Json::array();
+  for (const std::string& s : w) warnings.push(s);
+  j.set("warnings", std::move(warnings));
+  return j;
+}
+
+namespace {
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + '"';
+}
+void csv_row(std::string& out, const std::string& region, const std::string& core, uint64_t calls,
+             uint64_t cycles, uint64_t macs, const Breakdown& b) {
+  out += fmt::format("{},{},{},{},{},{:.4f},{},{:.4f}", csv_field(region), core, calls, cycles, b.exec,
+                     ratio(b.exec, cycles), macs, ratio(macs, cycles));
+  for (const BucketField& f : kBuckets) out += fmt::format(",{}", b.*f.field);
+  out += '\n';
+}
+}  // namespace
+
+std::string report_csv(const Profiler& p, const soc::RunResult& run) {
+  std::string out = "region,core,calls,cycles,instructions,ipc,macs,mac_per_cycle";
+  for (const BucketField& f : kBuckets) out += fmt::format(",{}", f.name);
+  out += '\n';
+  for (const RegionStats& r : p.regions()) {
+    csv_row(out, r.name, "all", r.calls, r.cycles, r.macs, region_sum(r));
+    for (unsigned c : region_cores(r)) {
+      const Breakdown& b = r.cores[c];
+      csv_row(out, r.name, p.cores()[c].name, r.calls, b.cycles(), 0, b);
+    }
+  }
+  for (unsigned c = 0; c < p.cores().size(); ++c) {
+    const Breakdown& b = p.total()[c];
+    if (b.cycles() == 0) continue;
+    csv_row(out, "(total)", p.cores()[c].name, 1, b.cycles(), c == 0 ? p.total_macs() : 0, b);
+  }
+  (void)run;
+  return out;
+}
+
+std::string report_table(const Profiler& p, const soc::RunResult& run, unsigned top_functions) {
+  std::string out;
+  auto pct = [](uint64_t a, uint64_t b) { return b ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0.0; };
+  if (!p.regions().empty()) {
+    out += "--- gap8sim profile: regions (cycles on the marking core's clock; stalls in % of the region's core-cycles) ---\n";
+    out += fmt::format("{:<24} {:>5} {:>12} {:>10} {:>7} {:>6} {:>5}", "region", "calls", "cycles", "MACs",
+                       "MAC/cyc", "IPC", "imbal");
+    const char* heads[] = {"exec", "ld-use", "branch", "jump", "multi", "misal", "tcdm", "icache", "memory", "elw", "sleep"};
+    for (const char* h : heads) out += fmt::format(" {:>6}", h);
+    out += '\n';
+    for (const RegionStats& r : p.regions()) {
+      Breakdown s = region_sum(r);
+      uint64_t cc = s.cycles();
+      std::string name = std::string(r.depth * 2, ' ') + r.name;
+      out += fmt::format("{:<24} {:>5} {:>12} {:>10} {:>7.3f} {:>6.3f} {:>5.2f}", name, r.calls, r.cycles, r.macs,
+                         ratio(r.macs, r.cycles), ratio(s.exec, r.cycles), imbalance(p, r));
+      for (const BucketField& f : kBuckets) out += fmt::format(" {:>5.1f}%", pct(s.*f.field, cc));
+      out += '\n';
+    }
+    uint64_t macs = p.total_macs();
+    uint64_t base = run.cluster_cycles ? run.cluster_cycles : run.fc_cycles;
+    out += fmt::format("{:<24} {:>5} {:>12} {:>10} {:>7.3f}   ({} cycles: {})\n", "(total)", "", base, macs,
+                       ratio(macs, base), run.cluster_cycles ? "cluster" : "FC",
+                       fmt::format("{:.3f} us", run.simulated_us));
+  }
+  for (unsigned c = 0; c < p.cores().size() && top_functions != 0; ++c) {
+    std::vector<FunctionStats> fns = p.functions(c);
+    if (fns.empty()) continue;
+    uint64_t total = p.total()[c].cycles();
+    out += fmt::format("--- functions on {} (top {} by exclusive cycles of {}) ---\n", p.cores()[c].name,
+                       top_functions, total);
+    out += fmt::format("{:<32} {:>8} {:>12} {:>12} {:>7} {:>12}\n", "function", "calls", "instr", "exclusive", "%",
+                       "inclusive");
+    for (size_t i = 0; i < fns.size() && i < top_functions; ++i)
+      out += fmt::format("{:<32} {:>8} {:>12} {:>12} {:>6.1f}% {:>12}\n", fns[i].name, fns[i].calls,
+                         fns[i].instructions, fns[i].exclusive, pct(fns[i].exclusive, total), fns[i].inclusive);
+  }
+  for (const std::string& w : p.warnings()) out += "warning: " + w + "\n";
+  return out;
+}
+
+Json timeline_json(const Profiler& p) {
+  Json ev = Json::array();
+  auto meta = [&](int tid, const std::string& name) {
+    Json m = Json::object();
+    m.set("name", "thread_name");
+    m.set("ph", "M");
+    m.set("pid", 0);
+    m.set("tid", tid);
+    Json a = Json::object();
+    a.set("name", name);
+    m.set("args", std::move(a));
+    ev.push(std::move(m));
+  };
+  Json pm = Json::object();
+  pm.set("name", "process_name");
+  pm.set("ph", "M");
+  pm.set("pid", 0);
+  Json pa = Json::object();
+  pa.set("name", "GAP8");
+  pm.set("args", std::move(pa));
+  ev.push(std::move(pm));
+  for (unsigned c = 0; c < p.cores().size(); ++c) meta(static_cast<int>(c), p.cores()[c].name);
+  int max_engine = -1;
+  for (const TimelineEvent& e : p.timeline())
+    if (e.core < 0) max_engine = std::max(max_engine, -1 - e.core);
+  for (int e = 0; e <= max_engine; ++e) meta(100 + e, fmt::format("DMA {}", e));
+  for (const TimelineEvent& e : p.timeline()) {
+    Json o = Json::object();
+    o.set("name", e.name);
+    o.set("cat", e.category);
+    o.set("ph", "X");
+    o.set("pid", 0);
+    o.set("tid", e.core >= 0 ? e.core : 100 + (-1 - e.core));
+    o.set("ts", static_cast<double>(e.start_ps) / 1e6);
+    o.set("dur", static_cast<double>(e.end_ps - e.start_ps) / 1e6);
+    ev.push(std::move(o));
+  }
+  Json j = Json::object();
+  j.set("traceEvents", std::move(ev));
+  j.set("displayTimeUnit", "ns");
+  return j;
+}
+
+}  // namespace gap8::profile

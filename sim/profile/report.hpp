@@ -1,0 +1,31 @@
+// The profiler's reports: the terminal table, the JSON report (schema "gap8sim-profile", version
+// kReportVersion, documented in README.md "Profiling"), CSV, and the Chrome/Perfetto timeline.
+#pragma once
+
+#include <string>
+
+#include "sim/profile/json.hpp"
+#include "sim/profile/profiler.hpp"
+#include "sim/soc/gap8_soc.hpp"
+
+namespace gap8::profile {
+
+inline constexpr int kReportVersion = 1;
+
+/// The JSON report: program, gap8sim version, configuration, total, regions[], cores[],
+/// functions[] (when function attribution was on).
+Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResult& run);
+/// One row per region and core (core "all": the sum over the region's cores), then the total.
+std::string report_csv(const Profiler& p, const soc::RunResult& run);
+/// The terminal table: regions with cycles, MAC/cycle, IPC, imbalance and the stall split.
+std::string report_table(const Profiler& p, const soc::RunResult& run, unsigned top_functions);
+/// Trace-event JSON ({"traceEvents": [...]}): one track per core (regions, sleep), one per DMA engine.
+Json timeline_json(const Profiler& p);
+
+/// The cores that took part in a region: those that retired an instruction in it, and its owner.
+std::vector<unsigned> region_cores(const RegionStats& r);
+/// 1 - mean/max of the active cycles (not asleep, not in p.elw) of a region's cluster cores: 0 when
+/// they are equally busy, near 1 when one core does all the work. 0 with fewer than two cores.
+double imbalance(const Profiler& p, const RegionStats& r);
+
+}  // namespace gap8::profile
