@@ -106,8 +106,21 @@ void Profiler::region_begin(int core_index, const std::string& name, uint64_t ma
   o.name = name;
   o.macs = macs;
   o.start_ps = now_ps(core_index);
-  o.start_cycle = core(core_index).cycle();
   o.snap = snapshot(o.start_ps);
+  // The owner's statistics are its clock here: they include the stalls charged before the marker
+  // store executes (its fetch's icache refill), which its clock takes only after the store.
+  o.start_cycle = o.snap[core_index].cycles();
+  if (by_name_.find(name) == by_name_.end()) {  // regions are listed in the order first entered
+    const auto& st = stacks_[core_index];
+    by_name_.emplace(name, regions_.size());
+    RegionStats r;
+    r.name = name;
+    r.parent = st.empty() ? "" : st.back().name;
+    r.owner = core_index;
+    r.depth = static_cast<unsigned>(st.size());
+    r.cores.resize(cores_.size());
+    regions_.push_back(std::move(r));
+  }
   o.dma = dma_now();
   stacks_[core_index].push_back(std::move(o));
 }
@@ -130,21 +143,9 @@ void Profiler::close(int core_index, uint64_t t_ps) {
   st.pop_back();
   std::vector<Breakdown> snap = snapshot(t_ps);
   DmaBytes dma = dma_now();
-  auto it = by_name_.find(o.name);
-  if (it == by_name_.end()) {
-    it = by_name_.emplace(o.name, regions_.size()).first;
-    RegionStats r;
-    r.name = o.name;
-    r.parent = st.empty() ? "" : st.back().name;
-    r.owner = core_index;
-    r.depth = static_cast<unsigned>(st.size());
-    r.cores.resize(cores_.size());
-    regions_.push_back(std::move(r));
-  }
-  RegionStats& r = regions_[it->second];
+  RegionStats& r = regions_[by_name_.at(o.name)];
   ++r.calls;
-  uint64_t end_cycle = t_ps / info_[core_index].period_ps;
-  r.cycles += end_cycle - o.start_cycle;
+  r.cycles += snap[core_index].cycles() - o.start_cycle;
   r.macs += o.macs;
   for (size_t i = 0; i < cores_.size(); ++i) r.cores[i] += snap[i] - o.snap[i];
   r.dma.l2_to_l1 += dma.l2_to_l1 - o.dma.l2_to_l1;

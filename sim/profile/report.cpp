@@ -267,6 +267,7 @@ Json timeline_json(const Profiler& p) {
   pm.set("name", "process_name");
   pm.set("ph", "M");
   pm.set("pid", 0);
+  pm.set("tid", 0);
   Json pa = Json::object();
   pa.set("name", "GAP8");
   pm.set("args", std::move(pa));

@@ -1,0 +1,16 @@
+# Profiler ctests (included from tests/CMakeLists.txt with the workloads): the JSON report checked
+# against its schema and the known cycle counts of workloads/profile/prof_regions, the timeline,
+# budgets that hold, are exceeded (exit 75), name a region never entered or are malformed (65).
+set(PROF_ELF ${GAP8SIM_WORKLOADS_DIR}/profile/prof_regions.elf)
+set(PROF_DIR ${CMAKE_SOURCE_DIR}/workloads/profile)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME profile.report_schema
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_check.py $<TARGET_FILE:gap8sim> ${PROF_ELF}
+          ${CMAKE_CURRENT_BINARY_DIR}/profile_check)
+gap8sim_cli_test(budget_ok ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget_ok.json;--junit;${CMAKE_CURRENT_BINARY_DIR}/budget_ok.xml EXIT 0)
+gap8sim_cli_test(budget_exceeded ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget_tight.json EXIT 75
+  STDERR "budget exceeded: OVER region 'warm': measured 100 cycles, budget 90, excess \\+10 \\(\\+11.11%\\)")
+gap8sim_cli_test(budget_missing ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget_missing.json EXIT 65
+  STDERR "MISSING region 'conv9': the program never entered this region")
+gap8sim_cli_test(budget_malformed ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget_malformed.json EXIT 65
+  STDERR "budget_malformed.json:3:27: expected a key in double quotes")

@@ -1,0 +1,3 @@
+# Profiler test programs: name, expected exit status, sources (same format as
+# cluster/cluster_tests.cmake). The expected stdout of each is profile/<name>.expected.
+gap8_test(prof_regions EXIT 0 SOURCES prof_regions.c prof_nops.S)
