@@ -45,6 +45,8 @@ add_library(libgap8sim STATIC
   cluster/cluster_ctrl.cpp
   cluster/event_unit.cpp
   cluster/tcdm_interconnect.cpp
+  dma/mchan.cpp
+  dma/udma.cpp
   isa/decoder.cpp
   isa/formats.cpp
   isa/hart.cpp
@@ -87,7 +89,7 @@ target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_o
 # Installation: the library, its headers and a CMake package (find_package(gap8sim)).
 install(TARGETS libgap8sim EXPORT gap8simTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gap8sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir isa memory sim sim/core sim/profile sim/soc cluster)
+foreach(dir isa memory sim sim/core sim/profile sim/soc cluster dma)
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/${dir})
 endforeach()

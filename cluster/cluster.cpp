@@ -13,7 +13,8 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
       eu_("cluster event unit", config.cores, 1, config.wakeup_latency),
       ctrl_([this](unsigned c, uint32_t pc) { start_core(c, pc); }),
       icache_("cluster icache", config.icache),
-      xbar_(config.cores) {
+      dma_(config.dma, dma_view_, tcdm_, kTcdmBase),
+      xbar_(config.cores + config.dma.tcdm_ports) {
   if (config.cores == 0 || config.cores > ClusterCtrl::kCores)
     throw std::invalid_argument("a GAP8 cluster has 1 to 8 cores");
   std::vector<sim::Core*> raw;
@@ -34,6 +35,8 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
       v->map_device(base + kIcacheCtrlOffset, kIcacheCtrlSize, icache_ctrl_, config.periph_latency,
                     "icache control");
       v->map_device(base + kDemuxOffset, kEuDemuxSize, eu_, config.periph_latency, "event unit (demux)");
+      v->map_device(base + kDmaDemuxOffset, kDmaWindowSize, dma_.core_window(), config.periph_latency,
+                    "cluster DMA (demux)");
     }
     cores_.push_back(std::make_unique<sim::Core>(fmt::format("CL{}", c), hartid, *v, decoder, timing));
     cores_.back()->set_icache(&icache_);
@@ -41,6 +44,32 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
     views_.push_back(std::move(v));
   }
   eu_.attach(raw);
+  // The DMA's channels 0..7 are the cores, channel 8 the FC (through set_fc_dma).
+  dma_.set_clock([this](unsigned ch) { return ch < cores() ? cores_[ch]->cycle() : external_now(); });
+  dma_.set_notify([this](unsigned ch, uint32_t mask, uint64_t cycle) {
+    if (ch < cores())
+      eu_.trigger(mask & ((1u << cores()) - 1u), event::kDma0, cycle);
+    else if (fc_dma_notify_)
+      fc_dma_notify_(cycle);
+  });
+  dma_.set_backpressure(
+      [this](unsigned ch) {
+        if (ch < cores())
+          cores_[ch]->block();
+        else if (fc_dma_block_)
+          fc_dma_block_();
+        else
+          throw GuestFault("cluster DMA: queue overflow on the FC channel");
+      },
+      [this](unsigned ch, uint64_t cycle) {
+        if (ch < cores())
+          cores_[ch]->wake(cycle);
+        else if (fc_dma_wake_)
+          fc_dma_wake_(cycle);
+      });
+  dma_.set_on_activity([this] {
+    if (on_activity_) on_activity_();
+  });
   eu_.set_external_clock([this] {
     if (on_activity_) on_activity_();
     return external_now();
@@ -55,6 +84,7 @@ void Cluster::map_into_external(memory::AddressSpace& view, uint32_t latency) {
                   "cluster event unit");
   view.map_device(kPeriphBase + kIcacheCtrlOffset, kIcacheCtrlSize, icache_ctrl_, latency,
                   "cluster icache control");
+  view.map_device(kPeriphBase + kDmaFcOffset, kDmaWindowSize, dma_.fc_window(), latency, "cluster DMA (FC)");
 }
 
 uint64_t Cluster::external_now() const { return external_now_ ? std::max(now_, external_now_()) : now_; }
@@ -80,6 +110,7 @@ uint64_t Cluster::next_ready() const {
   uint64_t t = UINT64_MAX;
   for (const auto& c : cores_)
     if (c->state() == sim::CoreState::kRunning) t = std::min(t, std::max(c->cycle(), now_));
+  if (dma_.busy()) t = std::min(t, dma_.next_cycle(now_));
   return t;
 }
 
@@ -115,6 +146,12 @@ uint64_t Cluster::run_until(uint64_t until) {
       }
     }
     if (ready == 0) {
+      if (dma_.busy()) {
+        // No core can request a bank before `earliest`: the DMA runs alone until then (or until a
+        // transfer ends, whose event may wake a core).
+        now_ = dma_.run_alone(now_, std::min(earliest, until));
+        continue;
+      }
       if (earliest == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
       now_ = std::min(earliest, until);
       continue;
@@ -131,7 +168,10 @@ uint64_t Cluster::run_until(uint64_t until) {
         requested |= 1u << c;
       }
     }
-    uint32_t losers = requested != 0 ? xbar_.arbitrate() : 0;
+    uint32_t dma_posted = dma_.busy() ? dma_.post(now_, xbar_, n) : 0;
+    uint32_t losers = (requested | dma_posted) != 0 ? xbar_.arbitrate() : 0;
+    if (dma_posted != 0) dma_.commit(now_, dma_posted, losers >> n);
+    else if (dma_.busy()) dma_.commit(now_, 0, 0);
     // Phase 4: commit, in core order (the order cannot change a result: see tcdm_interconnect.hpp).
     for (uint32_t r = ready; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));

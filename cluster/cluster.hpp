@@ -21,6 +21,7 @@
 #include "cluster/cluster_ctrl.hpp"
 #include "cluster/event_unit.hpp"
 #include "cluster/tcdm_interconnect.hpp"
+#include "dma/mchan.hpp"
 #include "memory/address_space.hpp"
 #include "memory/icache.hpp"
 #include "memory/ram.hpp"
@@ -39,6 +40,7 @@ inline constexpr uint32_t kEuGlobalOffset = 0x0800, kEuGlobalSize = 0x800;
 inline constexpr uint32_t kIcacheCtrlOffset = 0x1400, kIcacheCtrlSize = 0x400;
 inline constexpr uint32_t kDemuxOffset = 0x4000;  ///< 0x10204000 / 0x00204000: per-core window
 inline constexpr uint32_t kEuDemuxSize = 0x400;
+inline constexpr uint32_t kDmaDemuxOffset = 0x4400, kDmaFcOffset = 0x1800, kDmaWindowSize = 0x400;
 inline constexpr unsigned kClusterId = 0;
 
 struct ClusterConfig {
@@ -47,6 +49,7 @@ struct ClusterConfig {
   uint32_t periph_latency = 1; ///< cluster peripherals (event unit, control) [U]
   uint32_t wakeup_latency = 8; ///< event to first instruction (gvsoc 6 + 2, FACTS.md B p.elw)
   memory::ICacheConfig icache;  ///< the shared instruction cache (memory/icache.hpp defaults)
+  dma::MchanConfig dma;         ///< the cluster DMA (dma/mchan.hpp)
 };
 
 class Cluster {
@@ -63,6 +66,17 @@ class Cluster {
   TcdmInterconnect& interconnect() { return xbar_; }
   ClusterCtrl& ctrl() { return ctrl_; }
   memory::ICache& icache() { return icache_; }
+  dma::Mchan& dma() { return dma_; }
+  /// The cluster DMA's view of the world outside the cluster (the SoC maps L2 into it).
+  memory::AddressSpace& dma_view() { return dma_view_; }
+  /// The FC's side of the DMA: an FC-queued transfer ended at cluster cycle `cycle` (notify), the
+  /// FC's command store is back-pressured (block), or may be replayed at cluster cycle `cycle`.
+  void set_fc_dma(std::function<void(uint64_t)> notify, std::function<void()> block,
+                  std::function<void(uint64_t)> wake) {
+    fc_dma_notify_ = std::move(notify);
+    fc_dma_block_ = std::move(block);
+    fc_dma_wake_ = std::move(wake);
+  }
 
   /// Maps L1, its test-and-set alias and the cluster peripherals (global view) into an outside
   /// master's view (the FC).
@@ -76,7 +90,8 @@ class Cluster {
   /// True while some core is running (not sleeping, halted or off).
   bool any_running() const;
   /// The cycle at which the cluster must be re-run when nothing else happens: the earliest
-  /// running core's clock, or UINT64_MAX when every core sleeps or is off.
+  /// running core's clock or the DMA's next step, or UINT64_MAX when every core sleeps or is off
+  /// and the DMA is idle.
   uint64_t next_ready() const;
 
   /// A core's state in one line, for deadlock reports.
@@ -104,7 +119,12 @@ class Cluster {
   ClusterCtrl ctrl_;
   memory::ICache icache_;
   memory::ICacheCtrl icache_ctrl_{icache_};
+  memory::AddressSpace dma_view_{"cluster DMA"};
+  dma::Mchan dma_;
   TcdmInterconnect xbar_;
+  std::function<void(uint64_t)> fc_dma_notify_;
+  std::function<void()> fc_dma_block_;
+  std::function<void(uint64_t)> fc_dma_wake_;
   uint64_t now_ = 0;
   bool stop_ = false;
   std::function<uint64_t()> external_now_;

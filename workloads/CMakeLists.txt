@@ -29,6 +29,7 @@ add_library(gap8rt STATIC
   runtime/crt0.S
   runtime/gap8_io.c
   runtime/gap8_cluster.c
+  runtime/gap8_dma.c
   runtime/gap8_cluster_entry.S)
 target_include_directories(gap8rt PUBLIC
   "${GAP8_WL_DIR}/runtime"
@@ -82,5 +83,6 @@ add_subdirectory(demo)
 add_subdirectory(bench)
 add_subdirectory(tests)
 add_subdirectory(cluster)
+add_subdirectory(dma)
 add_subdirectory(profile)
 add_subdirectory(dronet)

@@ -27,6 +27,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
       cl_period_ps_(period_ps(config_.cl_mhz)),
       stdout_(config_.stdout_sink ? config_.stdout_sink : StdoutDevice::Sink(write_to_stdout)),
       apb_soc_ctrl_([this](uint32_t status) { on_exit(status); }),
+      udma_(config_.udma, l2_, kL2Base, config_.fc_mhz),
       fc_eu_("FC event unit", 1, 0, config_.cluster.wakeup_latency),
       fc_icache_("FC icache", config_.fc_icache) {
   for (memory::Ram* r : {&l2_, &fc_tcdm_, &rom_})
@@ -51,6 +52,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_view_.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.fc_periph, "APB SoC control");
   fc_view_.map_device(kStdoutBase, kStdoutSize, stdout_, lat.fc_periph, "stdout");
   fc_view_.map_device(profile::kRegionBase, profile::kRegionSize, region_dev_, lat.fc_periph, "profile regions");
+  fc_view_.map_device(kUdmaBase, kUdmaSize, udma_, lat.fc_periph, "uDMA");
   cluster_->map_into_external(fc_view_, lat.fc_l1);
   fc_view_.set_initiator({0, kFcHartId});
 
@@ -65,6 +67,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
     v.map_device(kStdoutBase, kStdoutSize, stdout_, lat.cl_soc, "stdout");
     v.map_device(profile::kRegionBase, profile::kRegionSize, region_dev_, lat.cl_soc, "profile regions");
     region_dev_.attach(static_cast<int>(c) + 1, &cluster_->core(c), &v);
+    v.map_device(kUdmaBase, kUdmaSize, udma_, lat.cl_soc, "uDMA");
     cluster_->core(c).hart().illegal_traps = config_.illegal_traps;
   }
 
@@ -82,9 +85,43 @@ Gap8Soc::Gap8Soc(SocConfig config)
   cluster_->set_external_clock([this] { return fc_ps() / cl_period_ps_; });
   cluster_->set_on_activity([this] { fc_->request_stop(); });
   fc_eu_.set_external_clock([this] { return (cl_ps() + fc_period_ps_ - 1) / fc_period_ps_; });
+
+  // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 in the
+  // FC's event unit [U: the SDK's FC side polls STATUS]; its back-pressure blocks the FC.
+  memory::AddressSpace& dv = cluster_->dma_view();
+  dv.map_ram(kL2Base, kL2Size, l2_, 0, 1, "L2");
+  dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");
+  auto cl_to_fc = [this](uint64_t cycle) { return (cycle * cl_period_ps_ + fc_period_ps_ - 1) / fc_period_ps_; };
+  cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle) { fc_eu_.trigger(1, cluster::event::kDma0, cl_to_fc(cycle)); },
+                       [this] { fc_->block(); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
+
+  // The micro-DMA: SoC events reach the FC as event 27 (the SoC event generator reduced to one
+  // line: every uDMA event is forwarded, no FIFO of event ids is modelled).
+  udma_.set_clock([this](const memory::Initiator& who) { return now_ps(who); });
+  udma_.set_soc_event([this](unsigned, uint64_t ps) {
+    fc_eu_.trigger(1, cluster::event::kSocEvent, (ps + fc_period_ps_ - 1) / fc_period_ps_);
+  });
+  udma_.set_on_activity([this] { fc_->request_stop(); });
+  if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
+  if (config_.uart_path.empty()) {
+    udma_.set_uart_sink(write_to_stdout);
+  } else {
+    uart_file_ = std::fopen(config_.uart_path.c_str(), "wb");
+    if (uart_file_ == nullptr) throw SimError(ExitCode::kUsage, "cannot write UART file " + config_.uart_path);
+    udma_.set_uart_sink([this](std::string_view s) { std::fwrite(s.data(), 1, s.size(), uart_file_); });
+  }
 }
 
-Gap8Soc::~Gap8Soc() { stdout_.flush(); }
+uint64_t Gap8Soc::now_ps(const memory::Initiator& who) const {
+  if (who.core_index >= 1 && static_cast<unsigned>(who.core_index) <= cluster_->cores())
+    return cluster_->core(static_cast<unsigned>(who.core_index - 1)).cycle() * cl_period_ps_;
+  return fc_ps();
+}
+
+Gap8Soc::~Gap8Soc() {
+  stdout_.flush();
+  if (uart_file_ != nullptr) std::fclose(uart_file_);
+}
 
 const sim::LoadedProgram& Gap8Soc::load(const std::string& elf_path) {
   program_ = sim::load_elf(elf_path, fc_view_);
@@ -126,18 +163,27 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
                                    fc.hart().pc));
     uint64_t cl_next = cl.next_ready();
     bool cl_active = cl_next != UINT64_MAX;
-    if (!fc_active && !cl_active) deadlock();
-    uint64_t t_fc = fc_ps();
+    // Timed events of the SoC (uDMA transfer ends): the earliest one is handled once every active
+    // domain has reached it; when every core sleeps, time jumps to it.
+    uint64_t t_ev = udma_.next_event_ps();
+    if (!fc_active && !cl_active && t_ev == UINT64_MAX) deadlock();
+    uint64_t t_fc = fc_active ? fc_ps() : UINT64_MAX;
     uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_next * cl_period_ps_) : UINT64_MAX;
-    if (std::min(fc_active ? t_fc : UINT64_MAX, t_cl) >= limit_ps) {
+    if (std::min({t_fc, t_cl, t_ev}) >= limit_ps) {
       limit = true;
       break;
     }
+    if (t_ev <= std::min(t_fc, t_cl)) {
+      udma_.advance(t_ev);
+      continue;
+    }
     if (fc_active && (!cl_active || t_fc <= t_cl)) {
       uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
+      target = std::min(target, t_ev);
       fc.run((target + fc_period_ps_ - 1) / fc_period_ps_);
     } else {
       uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
+      target = std::min(target, t_ev);
       cl.run_until((target + cl_period_ps_ - 1) / cl_period_ps_);
     }
   }

@@ -12,12 +12,14 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cluster/cluster.hpp"
 #include "cluster/event_unit.hpp"
+#include "dma/udma.hpp"
 #include "memory/address_space.hpp"
 #include "memory/ram.hpp"
 #include "sim/core/core.hpp"
@@ -42,6 +44,9 @@ struct SocConfig {
   uint64_t sync_quantum_ps = 1'000'000;  ///< 1 us: how far one domain may run ahead of the other
   bool illegal_traps = false;
   StdoutDevice::Sink stdout_sink;  ///< where program output goes; default: the process's stdout
+  dma::UdmaConfig udma;            ///< the micro-DMA and its HyperBus memories (dma/udma.hpp)
+  std::string flash_path;          ///< loaded at the start of the HyperFlash (empty: erased flash)
+  std::string uart_path;           ///< where UART TX bytes go (empty: the process's stdout)
 };
 
 enum class StopReason { kExit, kCycleLimit };
@@ -79,6 +84,7 @@ class Gap8Soc {
   memory::Ram& l2() { return l2_; }
   /// The profiler's region markers (sim/profile/region_device.hpp); a profiler listens here.
   profile::RegionDevice& region_device() { return region_dev_; }
+  dma::Udma& udma() { return udma_; }
 
   void set_tracer(sim::Tracer* t);
 
@@ -87,6 +93,7 @@ class Gap8Soc {
   void map_soc_side(memory::AddressSpace& view, uint32_t l2_latency, uint32_t other_latency);
   uint64_t fc_ps() const { return fc_->cycle() * fc_period_ps_; }
   uint64_t cl_ps() const { return cluster_->now() * cl_period_ps_; }
+  uint64_t now_ps(const memory::Initiator& who) const;
   [[noreturn]] void deadlock() const;
 
   SocConfig config_;
@@ -99,6 +106,8 @@ class Gap8Soc {
   StdoutDevice stdout_;
   ApbSocCtrl apb_soc_ctrl_;
   profile::RegionDevice region_dev_;
+  dma::Udma udma_;
+  std::FILE* uart_file_ = nullptr;
   cluster::EventUnit fc_eu_;
   memory::ICache fc_icache_;
   memory::ICacheCtrl fc_icache_ctrl_{fc_icache_};

@@ -16,6 +16,7 @@ inline constexpr uint32_t kRomBase = 0x1A000000, kRomSize = 8 * 1024;
 inline constexpr uint32_t kClusterTcdmBase = 0x10000000, kClusterTcdmSize = 64 * 1024;
 
 inline constexpr uint32_t kSocPeriphBase = 0x1A100000;
+inline constexpr uint32_t kUdmaBase = 0x1A102000, kUdmaSize = 0x800;  ///< FACTS.md E
 inline constexpr uint32_t kApbSocCtrlBase = 0x1A104000, kApbSocCtrlSize = 0x1000;
 inline constexpr uint32_t kApbCoreStatus = 0xA0;  // CORESTATUS offset: the exit register
 /// Virtual-platform stdout: putc at +(core << 3) + (cluster << 7); cluster 32 (the FC) lands at

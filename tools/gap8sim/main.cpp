@@ -114,6 +114,8 @@ int run(int argc, char** argv) {
       ("junit", po::value<std::string>(&junit_path), "write the budget results as JUnit XML")
       ("fc-mhz", po::value<double>(&fc_mhz)->default_value(50.0), "FC clock in MHz (simulated time)")
       ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
+      ("flash", po::value<std::string>(), "load FILE at the start of the 64 MB HyperFlash (uDMA HyperBus)")
+      ("uart", po::value<std::string>(), "write the UART's TX bytes to FILE (default: stdout)")
       ("timing", po::value<std::vector<std::string>>(&timing_overrides)->composing(),
        "override a timing parameter: NAME=VALUE (see --list-timing)")
       ("list-timing", "print the timing parameters with their values and sources, then exit")
@@ -180,6 +182,8 @@ int run(int argc, char** argv) {
   }
   cfg.fc_mhz = fc_mhz;
   cfg.illegal_traps = vm.count("trap-illegal") != 0;
+  if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
+  if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
 
   if (!junit_path.empty() && budget_path.empty()) {
     spdlog::error("--junit needs --budget");

@@ -1,0 +1,324 @@
+#include "dma/mchan.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+
+#include "cluster/tcdm_interconnect.hpp"
+#include "sim/error.hpp"
+
+namespace gap8::dma {
+
+namespace {
+constexpr uint32_t kRegQueue = 0x0, kRegStatus = 0x4;
+constexpr uint32_t kCmdType = 1u << 16, kCmd2d = 1u << 18, kCmdEle = 1u << 19, kCmdIle = 1u << 20,
+                   kCmdBle = 1u << 21;
+uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
+[[noreturn]] void unmodelled(uint32_t offset, unsigned size, bool write) {
+  throw GuestFault(fmt::format("{} of {} bytes at cluster DMA offset 0x{:03x}: register not modelled",
+                               write ? "store" : "load", size, offset));
+}
+}  // namespace
+
+Mchan::Mchan(const MchanConfig& config, memory::AddressSpace& ext_view, memory::Ram& tcdm, uint32_t tcdm_base)
+    : config_(config), ext_(ext_view), tcdm_(tcdm), tcdm_base_(tcdm_base), channels_(kChannels) {
+  if (config_.l2_bytes_per_cycle == 0 || config_.burst_bytes == 0 || config_.tcdm_ports == 0 ||
+      config_.tcdm_ports > 8 || config_.counters == 0 || config_.counters > 32 || config_.queue_per_core == 0 ||
+      config_.queue_global == 0)
+    throw std::invalid_argument("MchanConfig: bandwidth, burst, ports (1..8), counters (1..32) and queues must be > 0");
+}
+
+std::string Mchan::describe(const MchanCommand& c) const {
+  std::string s = fmt::format("{} of {} bytes, L1 0x{:08x}, external 0x{:08x}", c.ext2loc ? "EXT2LOC" : "LOC2EXT",
+                              c.size, c.loc, c.ext);
+  if (c.two_d) s += fmt::format(", 2D stride {} length {}", c.stride, c.len);
+  return s;
+}
+
+void Mchan::fault(unsigned ch, const MchanCommand& cmd, uint64_t now, const std::string& why) const {
+  std::string who = ch == kFcChannel ? "the FC" : fmt::format("core CL{}", ch);
+  throw GuestFault(fmt::format("cluster DMA: {}: {} (queued by {} at cluster cycle {})", why, describe(cmd), who, now));
+}
+
+unsigned Mchan::channel_of(const memory::Initiator& who, bool fc) const {
+  if (fc) return kFcChannel;
+  if (who.core_index < 1 || who.core_index > 8)
+    throw GuestFault("cluster DMA: the per-core window is only reachable from cluster cores");
+  return static_cast<unsigned>(who.core_index - 1);
+}
+
+uint32_t Mchan::Window::read(uint32_t offset, unsigned size, const memory::Initiator& who) {
+  return m_.reg_read(m_.channel_of(who, fc_), offset, size);
+}
+void Mchan::Window::write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) {
+  m_.reg_write(m_.channel_of(who, fc_), offset, value, size);
+}
+
+uint32_t Mchan::reg_read(unsigned ch, uint32_t offset, unsigned size) {
+  if (size != 4) unmodelled(offset, size, false);
+  Channel& c = channels_[ch];
+  if (offset == kRegQueue) {
+    uint32_t free = ~allocated_ & (config_.counters >= 32 ? ~0u : (1u << config_.counters) - 1u);
+    if (free == 0)
+      throw GuestFault(fmt::format("cluster DMA: no free transfer counter for {} (all {} allocated: "
+                                   "free them by writing STATUS) at cluster cycle {}",
+                                   ch == kFcChannel ? "the FC" : fmt::format("core CL{}", ch), config_.counters,
+                                   now_of_ ? now_of_(ch) : 0));
+    unsigned id = static_cast<unsigned>(std::countr_zero(free));
+    allocated_ |= 1u << id;
+    busy_counters_ |= 1u << id;
+    c.counter = static_cast<int>(id);
+    c.words = 0;
+    return id;
+  }
+  if (offset == kRegStatus) return busy_counters_;
+  unmodelled(offset, size, false);
+}
+
+void Mchan::reg_write(unsigned ch, uint32_t offset, uint32_t value, unsigned size) {
+  if (size != 4) unmodelled(offset, size, true);
+  Channel& c = channels_[ch];
+  if (offset == kRegStatus) {
+    allocated_ &= ~value;
+    busy_counters_ &= ~value;
+    return;
+  }
+  if (offset != kRegQueue) unmodelled(offset, size, true);
+  switch (c.words) {
+    case 0:
+      c.cmd = MchanCommand{};
+      c.cmd.size = value & 0xFFFF;
+      c.cmd.ext2loc = (value & kCmdType) != 0;
+      c.cmd.two_d = (value & kCmd2d) != 0;
+      c.cmd.event = (value & kCmdEle) != 0;
+      c.cmd.irq = (value & kCmdIle) != 0;
+      c.cmd.broadcast = (value & kCmdBle) != 0;
+      c.words = 1;
+      return;
+    case 1: c.cmd.loc = value; c.words = 2; return;
+    case 2:
+      c.cmd.ext = value;
+      if (c.cmd.two_d) {
+        c.words = 3;
+        return;
+      }
+      break;
+    default:
+      c.cmd.stride = (value >> 16) & 0x7FFF;
+      c.cmd.len = value & 0x7FFF;
+      break;
+  }
+  // The command is complete. A full queue back-pressures the store: the core sleeps and replays it
+  // when a transfer ends.
+  uint64_t now = now_of_ ? now_of_(ch) : 0;
+  if (c.queued >= config_.queue_per_core || queue_.size() >= config_.queue_global) {
+    if (block_) {
+      block_(ch);
+      waiting_ |= 1u << ch;
+      return;
+    }
+    fault(ch, c.cmd, now, "queue overflow");
+  }
+  unsigned counter = c.counter < 0 ? 0 : static_cast<unsigned>(c.counter);
+  c.words = 0;
+  push(ch, counter, c.cmd, now);
+}
+
+void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_t now) {
+  if (cmd.size == 0) fault(ch, cmd, now, "size 0");
+  uint32_t loc = cmd.loc;
+  if (loc < tcdm_.size()) loc += tcdm_base_;  // the L1 alias at 0x0
+  if (loc < tcdm_base_ || uint64_t{loc - tcdm_base_} + cmd.size > tcdm_.size())
+    fault(ch, cmd, now, "the L1 range is outside the cluster TCDM");
+  uint32_t line = cmd.size, stride = cmd.size;
+  if (cmd.two_d) {
+    if (cmd.len == 0 || cmd.stride < cmd.len) fault(ch, cmd, now, "bad 2D shape (length 0 or stride < length)");
+    line = cmd.len;
+    stride = cmd.stride;
+  }
+  uint32_t lines = static_cast<uint32_t>(ceil_div(cmd.size, line));
+  uint64_t ext_last = uint64_t{cmd.ext} + uint64_t{lines - 1} * stride + (cmd.size - uint64_t{lines - 1} * line);
+  if (ext_last > (uint64_t{1} << 32) ||
+      ext_.find_ram(cmd.ext, static_cast<uint32_t>(ext_last - cmd.ext)) == nullptr)
+    fault(ch, cmd, now, "the external range is not in L2 or another memory the DMA reaches");
+  Channel& c = channels_[ch];
+  if (c.queued >= config_.queue_per_core || queue_.size() >= config_.queue_global)
+    fault(ch, cmd, now, "queue overflow");
+  ++c.queued;
+
+  Transfer t;
+  t.cmd = cmd;
+  t.cmd.loc = loc;
+  t.channel = ch;
+  t.counter = counter;
+  t.queued_at = now;
+  t.start = std::max(now, l2_free_);
+  // Bursts: each external line is cut into bursts of burst_bytes; each one holds the L2 side
+  // ceil(len / B) cycles, and its data flows l2_latency cycles after its issue.
+  uint64_t issue = t.start;
+  for (uint32_t off = 0; off < cmd.size;) {
+    uint32_t line_left = line - off % line;
+    uint32_t len = std::min({config_.burst_bytes, line_left, cmd.size - off});
+    off += len;
+    t.bursts.push_back({off, issue});
+    issue += ceil_div(len, config_.l2_bytes_per_cycle);
+  }
+  t.l2_done = issue;
+  l2_free_ = issue;
+  t.first_word = (loc - tcdm_base_) >> 2;
+  t.beats = ((loc - tcdm_base_ + cmd.size - 1) >> 2) - t.first_word + 1;
+  queue_.push_back(std::move(t));
+  ++stats_.transfers;
+  stats_.bytes += cmd.size;
+  if (on_activity_) on_activity_();
+}
+
+uint64_t Mchan::beat_ready(const Transfer& t, uint32_t beat) const {
+  if (!t.cmd.ext2loc) return t.start;
+  // The beat's last byte, as an offset from the transfer's first byte.
+  uint32_t loc_off = t.cmd.loc - tcdm_base_;
+  uint32_t word_end = (t.first_word + beat + 1) * 4;
+  uint32_t last = std::min(word_end, loc_off + t.cmd.size) - loc_off - 1;
+  unsigned b = t.burst_cursor;
+  while (t.bursts[b].loc_end <= last) ++b;
+  uint32_t burst_begin = b == 0 ? 0 : t.bursts[b - 1].loc_end;
+  return t.bursts[b].data_at + config_.l2_latency + (last - burst_begin) / config_.l2_bytes_per_cycle;
+}
+
+uint64_t Mchan::end_cycle(const Transfer& t) const {
+  if (t.cmd.ext2loc) return t.last_beat_cycle + 1;
+  return std::max(t.last_beat_cycle + 1, t.l2_done) + config_.l2_latency;
+}
+
+uint64_t Mchan::next_cycle(uint64_t now) const {
+  uint64_t n = UINT64_MAX;
+  for (const Transfer& t : queue_) {
+    uint64_t c = t.next_beat < t.beats ? beat_ready(t, t.next_beat) : end_cycle(t);
+    n = std::min(n, std::max(c, now));
+  }
+  return n;
+}
+
+void Mchan::move_beat(Transfer& t, uint32_t beat) {
+  uint32_t loc_off = t.cmd.loc - tcdm_base_;
+  uint32_t word = t.first_word + beat;
+  uint32_t lo = std::max(word * 4, loc_off), hi = std::min(word * 4 + 4, loc_off + t.cmd.size);
+  uint8_t* l1 = tcdm_.data();
+  uint32_t line = t.cmd.two_d ? t.cmd.len : t.cmd.size, stride = t.cmd.two_d ? t.cmd.stride : t.cmd.size;
+  for (uint32_t p = lo; p < hi;) {
+    uint32_t j = p - loc_off;  // offset in the transfer
+    uint32_t in_line = j % line;
+    uint32_t n = std::min(hi - p, line - in_line);
+    uint32_t ext = t.cmd.ext + (j / line) * stride + in_line;
+    const memory::Window* w = ext_.find_ram(ext, n);
+    uint8_t* host = w->host + (ext - w->base);
+    if (t.cmd.ext2loc) {
+      std::memcpy(l1 + p, host, n);
+      tcdm_.note_store(p, n);
+    } else {
+      std::memcpy(host, l1 + p, n);
+      w->ram->note_store(w->ram_offset + (ext - w->base), n);
+    }
+    p += n;
+  }
+  ++stats_.beats;
+}
+
+uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned first_id) {
+  unsigned port = 0;
+  for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
+    Transfer& t = queue_[i];
+    for (uint32_t k = 0; k < 32 && t.next_beat + k < t.beats && port < config_.tcdm_ports; ++k) {
+      if (t.ahead_done & (1u << k)) continue;
+      uint32_t beat = t.next_beat + k;
+      if (beat_ready(t, beat) > now) break;
+      xbar.post(first_id + port, cluster::TcdmInterconnect::bank_of((t.first_word + beat) * 4));
+      ports_[port] = {i, beat};
+      ++port;
+    }
+  }
+  return port == 0 ? 0 : (1u << port) - 1u;
+}
+
+void Mchan::commit(uint64_t now, uint32_t posted, uint32_t lost) {
+  for (uint32_t p = posted; p != 0; p &= p - 1) {
+    unsigned port = static_cast<unsigned>(std::countr_zero(p));
+    if (lost & (1u << port)) {
+      ++stats_.beat_conflicts;
+      continue;
+    }
+    Transfer& t = queue_[ports_[port].transfer];
+    uint32_t beat = ports_[port].beat;
+    move_beat(t, beat);
+    t.ahead_done |= 1u << (beat - t.next_beat);
+    t.last_beat_cycle = now;
+  }
+  for (Transfer& t : queue_) {
+    while (t.ahead_done & 1u) {
+      t.ahead_done >>= 1;
+      ++t.next_beat;
+    }
+    if (t.next_beat < t.beats && t.ahead_done == 0) {
+      uint32_t last = std::min((t.first_word + t.next_beat + 1) * 4, t.cmd.loc - tcdm_base_ + t.cmd.size) -
+                      (t.cmd.loc - tcdm_base_) - 1;
+      while (t.bursts[t.burst_cursor].loc_end <= last) ++t.burst_cursor;
+    }
+  }
+  finish(now + 1);
+}
+
+bool Mchan::finish(uint64_t cycle) {
+  bool any = false;
+  for (size_t i = 0; i < queue_.size();) {
+    Transfer& t = queue_[i];
+    if (t.next_beat < t.beats || end_cycle(t) > cycle) {
+      ++i;
+      continue;
+    }
+    uint64_t end = end_cycle(t);
+    busy_counters_ &= ~(1u << t.counter);
+    --channels_[t.channel].queued;
+    if (t.cmd.event && notify_) {
+      uint32_t mask = t.channel == kFcChannel ? 1u : (t.cmd.broadcast ? 0xFFu : 1u << t.channel);
+      notify_(t.channel, mask, end);
+    }
+    queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
+    any = true;
+    // A core whose command was back-pressured replays its store now.
+    if (waiting_ != 0 && wake_) {
+      uint32_t w = waiting_;
+      waiting_ = 0;
+      for (; w != 0; w &= w - 1) wake_(static_cast<unsigned>(std::countr_zero(w)), end);
+    }
+  }
+  return any;
+}
+
+uint64_t Mchan::run_alone(uint64_t now, uint64_t until) {
+  while (now < until && busy()) {
+    uint64_t c = next_cycle(now);
+    if (c >= until) return until;
+    now = c;
+    // One cycle with no other requester: every posted beat is granted.
+    unsigned port = 0;
+    for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
+      Transfer& t = queue_[i];
+      for (uint32_t k = 0; k < 32 && t.next_beat + k < t.beats && port < config_.tcdm_ports; ++k) {
+        if (t.ahead_done & (1u << k)) continue;
+        uint32_t beat = t.next_beat + k;
+        if (beat_ready(t, beat) > now) break;
+        ports_[port] = {i, beat};
+        ++port;
+      }
+    }
+    size_t before = queue_.size();
+    commit(now, port == 0 ? 0 : (1u << port) - 1u, 0);
+    ++now;
+    if (queue_.size() != before) return now;
+  }
+  return busy() ? now : std::max(now, until);
+}
+
+}  // namespace gap8::dma

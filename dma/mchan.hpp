@@ -1,0 +1,211 @@
+// The cluster DMA, mchan v6 (gap8/FACTS.md D "mchan"; SDK archi/dma/mchan_v6.h): L2 <-> L1 copies
+// queued by the cluster cores (per-core demux window 0x00204400 / 0x10204400) and by the FC (its
+// window at 0x10201800).
+//
+// Registers (both windows): +0x0 command queue, +0x4 STATUS.
+//   - reading +0x0 allocates a transfer counter (0..15) and returns its id; its STATUS bit is set;
+//   - then four writes to +0x0: the command word (size[15:0], TYPE 16 = EXT2LOC, INC 17, 2D 18,
+//     ELE 19, ILE 20, BLE 21), the local (L1) address, the external address, and for 2D
+//     (stride << 16) | len (15-bit fields; the 2D pattern applies to the external side only);
+//   - STATUS reads one busy bit per counter; writing (1 << id) frees a counter, -1 frees all.
+//   A counter's busy bit stays set after the transfer ends until software frees it; the transfer's
+//   end raises event 8 on the requesting core (or every core with BLE) when ELE is set.
+//
+// Timing (one cluster cycle = one step; every figure is a field of MchanConfig):
+//   - transfers are served in queue order; a transfer starts when it is queued and the L2 side is
+//     free; each contiguous external line is split into bursts of burst_bytes, and each burst
+//     occupies the L2 side ceil(len / l2_bytes_per_cycle) cycles. Data of a burst reaches the DMA
+//     at l2_bytes_per_cycle from l2_latency cycles after it is issued (outstanding bursts overlap
+//     the latency);
+//   - the L1 side moves 32-bit words ("beats") through tcdm_ports requesters of the cluster's TCDM
+//     interconnect (ids after the cores): a beat is posted in phase 1 of the cluster cycle once its
+//     bytes are there (EXT2LOC) or at once (LOC2EXT), and a beat that loses its bank's arbitration
+//     retries the next cycle, exactly as a core does;
+//   - EXT2LOC ends the cycle after its last beat is written; LOC2EXT ends l2_latency cycles after the
+//     later of its last beat read and its last L2 burst (the write response).
+//   Data moves when a beat is granted (EXT2LOC reads L2 then; LOC2EXT writes L2 then: the write
+//   response latency delays the end, not the data).
+//
+// Speed: the engine does nothing while its queue is empty. When no core is ready in a cycle range
+// the cluster calls run_alone(), which advances the current transfer beat by beat without
+// arbitration (nothing else can request a bank), so an uncontended transfer costs one short loop
+// iteration per word and no per-cycle work.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "memory/address_space.hpp"
+#include "memory/device.hpp"
+
+namespace gap8::cluster {
+class TcdmInterconnect;
+}
+
+namespace gap8::dma {
+
+struct MchanConfig {
+  /// L2-side bandwidth in bytes per cluster cycle. 8 = a 64-bit AXI beat per cycle (PULP-Dronet V2
+  /// paper); FACTS.md D marks it unconfirmed (gvsoc's routers cap at 4 B/cycle per hop) [U].
+  uint32_t l2_bytes_per_cycle = 8;
+  /// Cycles from a burst's issue to its first data (cluster -> SoC AXI -> L2 and back). gvsoc's
+  /// cluster-to-L2 path is about 2 + 9 + 8 = 19 cycles (FACTS.md C "Access latency") [M, U].
+  uint32_t l2_latency = 19;
+  uint32_t burst_bytes = 256;  ///< gvsoc mchan burst size (FACTS.md D) [M]
+  unsigned tcdm_ports = 4;     ///< gvsoc: 4 TCDM ports (FACTS.md D) [M]
+  /// Queue depths. gvsoc: 2 per core, 8 in all (FACTS.md D) [M]; the SDK doc's "16" is the number
+  /// of counters, which we keep at 16. A command beyond either depth is a queue overflow: the real
+  /// hardware back-pressures the core's store, which cannot happen in a correct program that waits
+  /// for its transfers, so gap8sim reports it as a guest fault (see push()).
+  unsigned queue_per_core = 2;
+  unsigned queue_global = 8;
+  unsigned counters = 16;
+};
+
+/// A transfer's parameters, as the command sequence gave them.
+struct MchanCommand {
+  uint32_t size = 0;
+  bool ext2loc = false;
+  bool two_d = false;
+  bool event = false;
+  bool irq = false;
+  bool broadcast = false;
+  uint32_t loc = 0;
+  uint32_t ext = 0;
+  uint32_t stride = 0;
+  uint32_t len = 0;
+};
+
+class Mchan {
+ public:
+  static constexpr unsigned kChannels = 9;  ///< 8 cluster cores + the FC (channel 8)
+  static constexpr unsigned kFcChannel = 8;
+
+  /// ext_view: the DMA's own view of L2 (and whatever else it may reach outside the cluster);
+  /// tcdm: the cluster's L1 storage, based at tcdm_base.
+  Mchan(const MchanConfig& config, memory::AddressSpace& ext_view, memory::Ram& tcdm, uint32_t tcdm_base);
+
+  /// The register windows as devices: the per-core demux window (the Initiator picks the channel)
+  /// and the FC-side window.
+  memory::Device& core_window() { return core_window_; }
+  memory::Device& fc_window() { return fc_window_; }
+
+  /// Time of the requesting masters in cluster cycles (core c's clock; the FC's clock converted).
+  void set_clock(std::function<uint64_t(unsigned channel)> now) { now_of_ = std::move(now); }
+  /// A transfer ended: raise `event` on the cores of core_mask (channel < 8) or tell the FC.
+  void set_notify(std::function<void(unsigned channel, uint32_t core_mask, uint64_t cycle)> f) {
+    notify_ = std::move(f);
+  }
+  /// Back-pressure: block(channel) puts the requesting core to sleep during its store (it replays
+  /// the store when woken); wake(channel, cycle) wakes it when a transfer ends.
+  void set_backpressure(std::function<void(unsigned)> block, std::function<void(unsigned, uint64_t)> wake) {
+    block_ = std::move(block);
+    wake_ = std::move(wake);
+  }
+  /// Called when work is queued, so that the run loop stops sleeping.
+  void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
+
+  bool busy() const { return !queue_.empty(); }
+  /// The first cycle >= now at which the engine must be visited (a beat can be posted or the head
+  /// transfer ends); UINT64_MAX when idle.
+  uint64_t next_cycle(uint64_t now) const;
+
+  /// Phase 1 of cluster cycle `now`: posts this cycle's beats as requesters first_id... Returns the
+  /// mask (relative to first_id) of the ports that posted.
+  uint32_t post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned first_id);
+  /// Phase 4: the posted beats not in `lost` (same relative mask) are done.
+  void commit(uint64_t now, uint32_t posted, uint32_t lost);
+  /// Advances through cycles [now, until) with no other TCDM requester; stops early at the end of
+  /// a transfer (its event may wake a core). Returns the cycle reached.
+  uint64_t run_alone(uint64_t now, uint64_t until);
+
+  struct Stats {
+    uint64_t transfers = 0, bytes = 0, beats = 0, beat_conflicts = 0;
+  };
+  const Stats& stats() const { return stats_; }
+  uint32_t status() const { return busy_counters_; }
+
+  /// Checks the command and queues it for channel ch at cycle `now`. Throws GuestFault (transfer
+  /// parameters, channel, cycle) for a size of 0, L1 or external ranges outside memory, a bad 2D
+  /// shape, or a queue overflow.
+  void push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_t now);
+
+ private:
+  struct Burst {
+    uint32_t loc_end;  ///< local offset (from the transfer's first byte) just past this burst
+    uint64_t data_at;  ///< cycle its first bytes arrive (EXT2LOC) / it leaves (LOC2EXT)
+  };
+  struct Transfer {
+    MchanCommand cmd;
+    unsigned channel = 0;
+    unsigned counter = 0;
+    uint64_t queued_at = 0;
+    bool started = false;
+    uint64_t start = 0;
+    uint64_t l2_done = 0;  ///< cycle after the last L2 burst
+    std::vector<Burst> bursts;
+    uint32_t first_word = 0;  ///< L1 word index of the first beat
+    uint32_t beats = 0;
+    uint32_t next_beat = 0;   ///< beats before it are done
+    uint32_t ahead_done = 0;  ///< beats next_beat + k done (bit k), granted out of order
+    uint64_t last_beat_cycle = 0;
+    unsigned burst_cursor = 0;
+  };
+  class Window final : public memory::Device {
+   public:
+    Window(Mchan& m, bool fc) : m_(m), fc_(fc) {}
+    const char* name() const override { return fc_ ? "mchan (FC window)" : "mchan (demux)"; }
+    uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
+    void write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) override;
+
+   private:
+    Mchan& m_;
+    bool fc_;
+  };
+  struct Channel {
+    unsigned words = 0;  ///< command words received since the counter was allocated
+    MchanCommand cmd;
+    int counter = -1;
+    unsigned queued = 0;
+  };
+
+  unsigned channel_of(const memory::Initiator& who, bool fc) const;
+  uint32_t reg_read(unsigned ch, uint32_t offset, unsigned size);
+  void reg_write(unsigned ch, uint32_t offset, uint32_t value, unsigned size);
+  uint64_t beat_ready(const Transfer& t, uint32_t beat) const;
+  uint64_t end_cycle(const Transfer& t) const;
+  void move_beat(Transfer& t, uint32_t beat);
+  /// Ends the transfers done by `cycle`; true if one ended.
+  bool finish(uint64_t cycle);
+  [[noreturn]] void fault(unsigned ch, const MchanCommand& cmd, uint64_t now, const std::string& why) const;
+  std::string describe(const MchanCommand& cmd) const;
+
+  MchanConfig config_;
+  memory::AddressSpace& ext_;
+  memory::Ram& tcdm_;
+  uint32_t tcdm_base_;
+  std::deque<Transfer> queue_;
+  std::vector<Channel> channels_;
+  uint32_t busy_counters_ = 0;  ///< STATUS: allocated and not yet ended
+  uint32_t allocated_ = 0;      ///< counters allocated and not yet freed
+  uint32_t waiting_ = 0;        ///< channels whose command store is back-pressured
+  struct PortBeat {
+    unsigned transfer;
+    uint32_t beat;
+  };
+  PortBeat ports_[8]{};
+  uint64_t l2_free_ = 0;  ///< first cycle the L2 side is free
+  Stats stats_;
+  std::function<uint64_t(unsigned)> now_of_;
+  std::function<void(unsigned, uint32_t, uint64_t)> notify_;
+  std::function<void()> on_activity_;
+  std::function<void(unsigned)> block_;
+  std::function<void(unsigned, uint64_t)> wake_;
+  Window core_window_{*this, false};
+  Window fc_window_{*this, true};
+};
+
+}  // namespace gap8::dma

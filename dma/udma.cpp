@@ -1,0 +1,259 @@
+#include "dma/udma.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "sim/error.hpp"
+
+namespace gap8::dma {
+
+namespace {
+constexpr uint32_t kPeriphSize = 0x80, kClockGate = 0x780, kEventIn = 0x784;
+constexpr uint32_t kCfgContinuous = 1u << 0, kCfgEn = 1u << 4, kCfgClear = 1u << 5;
+constexpr const char* kPeriphNames[] = {"LVDS", "SPIM0", "SPIM1", "HyperBus", "UART", "I2C0", "I2C1",
+                                        "L2 copy", "I2S", "CPI"};
+bool modelled(unsigned p) { return p == Udma::kHyper || p == Udma::kUart || p == Udma::kMemcpy; }
+uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
+}  // namespace
+
+Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double soc_mhz)
+    : config_(config),
+      l2_(l2),
+      l2_base_(l2_base),
+      soc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc_mhz))) {
+  if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
+      !(config_.hyper_max_mhz > 0) || !(soc_mhz > 0))
+    throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
+  double bus_mhz = std::min(soc_mhz / config_.hyper_clk_div, config_.hyper_max_mhz);
+  hyper_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / bus_mhz));
+}
+
+void Udma::ensure_memories() {
+  // Allocated on first use: most programs never touch L3, and 72 MB cost time to fill.
+  if (hyperram_.empty()) {
+    hyperram_.assign(config_.hyperram_size, 0);
+    hyperflash_.assign(config_.hyperflash_size, 0xFF);  // erased flash reads 0xFF
+  }
+}
+
+void Udma::load_flash(const std::string& path) {
+  ensure_memories();
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw NoInputError(fmt::format("cannot open flash image {}", path));
+  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (bytes.size() > hyperflash_.size())
+    throw BadInputError(fmt::format("flash image {} has {} bytes; the HyperFlash holds {}", path, bytes.size(),
+                                         hyperflash_.size()));
+  std::memcpy(hyperflash_.data(), bytes.data(), bytes.size());
+}
+
+void Udma::unmodelled(uint32_t offset, unsigned size, bool write) const {
+  throw GuestFault(fmt::format("{} of {} bytes at uDMA offset 0x{:03x}: register not modelled",
+                               write ? "store" : "load", size, offset));
+}
+
+void Udma::fault(unsigned p, unsigned rx_tx, const Transfer& t, uint64_t now, const std::string& why) const {
+  throw GuestFault(fmt::format("uDMA {} {} channel: {}: SADDR 0x{:08x}, SIZE {}, CFG 0x{:x}{} (at {} ps)",
+                               kPeriphNames[p], rx_tx ? "TX" : "RX", why, t.saddr, t.size, t.cfg,
+                               p == kHyper ? fmt::format(", EXT_ADDR 0x{:08x}", t.ext)
+                               : p == kMemcpy ? fmt::format(", {} 0x{:08x}", rx_tx ? "DST_ADDR" : "SRC_ADDR", t.ext)
+                                              : std::string(),
+                               now));
+}
+
+uint32_t Udma::read(uint32_t offset, unsigned size, const memory::Initiator&) {
+  if (size != 4 || (offset & 3)) unmodelled(offset, size, false);
+  if (offset == kClockGate) return clock_gate_;
+  if (offset == kEventIn) return event_in_;
+  unsigned p = offset / kPeriphSize;
+  uint32_t r = offset % kPeriphSize;
+  if (p >= kPeriphs || !modelled(p)) unmodelled(offset, size, false);
+  Periph& ph = periph_[p];
+  if (r < 0x20) {
+    const Channel& c = ph.ch[r / 0x10];
+    switch (r % 0x10) {
+      case 0x0: return c.active ? c.active->saddr : c.saddr;
+      case 0x4: return c.active ? c.active->size : 0;  // bytes left: the data moves at the end
+      case 0x8:
+        return (c.cfg & 0x7u) | (c.active ? kCfgEn : 0u) | (c.shadow ? kCfgClear : 0u);
+      default: return 0;  // INTCFG
+    }
+  }
+  unsigned idx = (r - 0x20) / 4;
+  if (idx >= ph.regs.size()) unmodelled(offset, size, false);
+  if (p == kUart && r == 0x20) return 0;  // STATUS: never busy from the program's side
+  return ph.regs[idx];
+}
+
+void Udma::write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) {
+  if (size != 4 || (offset & 3)) unmodelled(offset, size, true);
+  if (offset == kClockGate) {
+    clock_gate_ = value;
+    return;
+  }
+  if (offset == kEventIn) {
+    event_in_ = value;
+    return;
+  }
+  unsigned p = offset / kPeriphSize;
+  uint32_t r = offset % kPeriphSize;
+  if (p >= kPeriphs || !modelled(p)) unmodelled(offset, size, true);
+  Periph& ph = periph_[p];
+  if (r < 0x20) {
+    unsigned rx_tx = r / 0x10;
+    Channel& c = ph.ch[rx_tx];
+    switch (r % 0x10) {
+      case 0x0: c.saddr = value; return;
+      case 0x4: c.size = value; return;
+      case 0x8: {
+        c.cfg = value & 0x7u;
+        uint64_t now = now_ps_ ? now_ps_(who) : 0;
+        if (value & kCfgClear) {
+          c.active.reset();
+          c.shadow.reset();
+        }
+        if (value & kCfgEn) enqueue(p, rx_tx, now);
+        return;
+      }
+      default: return;  // INTCFG: stored nowhere, no interrupts are modelled
+    }
+  }
+  unsigned idx = (r - 0x20) / 4;
+  if (idx >= ph.regs.size()) unmodelled(offset, size, true);
+  ph.regs[idx] = value;
+}
+
+uint8_t* Udma::ext_memory(unsigned p, unsigned rx_tx, const Transfer& t) {
+  if (p == kHyper) {
+    ensure_memories();
+    if (t.ext >= kFlashBase) {
+      uint64_t off = t.ext - kFlashBase;
+      if (off + t.size > hyperflash_.size())
+        fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperFlash", hyperflash_.size() >> 20));
+      return hyperflash_.data() + off;
+    }
+    if (uint64_t{t.ext} + t.size > hyperram_.size())
+      fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperRAM", hyperram_.size() >> 20));
+    return hyperram_.data() + t.ext;
+  }
+  // L2 copy: the other end is also in L2.
+  if (t.ext < l2_base_ || uint64_t{t.ext - l2_base_} + t.size > l2_.size())
+    fault(p, rx_tx, t, t.start_ps, "the other address is not in L2");
+  return l2_.data() + (t.ext - l2_base_);
+}
+
+void Udma::enqueue(unsigned p, unsigned rx_tx, uint64_t now) {
+  Periph& ph = periph_[p];
+  Channel& c = ph.ch[rx_tx];
+  Transfer t;
+  t.saddr = c.saddr;
+  t.size = c.size;
+  t.cfg = c.cfg;
+  if (p == kHyper) t.ext = ph.regs[0];
+  if (p == kMemcpy) t.ext = rx_tx ? ph.regs[0] : ph.regs[1];
+  t.start_ps = now;
+  if (!(clock_gate_ & (1u << p))) fault(p, rx_tx, t, now, "peripheral clock-gated (set its bit in 0x1A102780)");
+  if (t.size == 0) fault(p, rx_tx, t, now, "size 0");
+  if (t.size >= (1u << 20)) fault(p, rx_tx, t, now, "size beyond the 1 MB limit of the SIZE register");
+  if (t.saddr < l2_base_ || uint64_t{t.saddr - l2_base_} + t.size > l2_.size())
+    fault(p, rx_tx, t, now, "SADDR range is not in L2");
+  if (p != kUart) ext_memory(p, rx_tx, t);  // checks the far end now, not at the end
+  if (c.active && c.shadow) fault(p, rx_tx, t, now, "queue overflow (a transfer runs and one waits)");
+  if (c.active) {
+    c.shadow = t;
+  } else {
+    c.active = t;
+    schedule(p, rx_tx, now);
+  }
+  if (on_activity_) on_activity_();
+}
+
+uint64_t Udma::duration_ps(unsigned p, const Transfer& t) const {
+  switch (p) {
+    case kHyper:
+      return (config_.hyper_latency_clk + ceil_div(t.size, config_.hyper_bytes_per_clk)) * hyper_period_ps_;
+    case kUart: {
+      uint64_t div = (periph_[p].regs[1] >> 16) + 1;
+      return uint64_t{t.size} * 10 * div * soc_period_ps_;
+    }
+    default: return ceil_div(t.size, config_.memcpy_bytes_per_cycle) * soc_period_ps_;
+  }
+}
+
+void Udma::schedule(unsigned p, unsigned rx_tx, uint64_t now) {
+  Periph& ph = periph_[p];
+  Transfer& t = *ph.ch[rx_tx].active;
+  // The UART's RX and TX are independent lines; the other peripherals have one bus.
+  uint64_t start = p == kUart ? now : std::max(now, ph.bus_free_ps);
+  t.start_ps = start;
+  if (p == kUart && rx_tx == 0) {
+    t.end_ps = UINT64_MAX;  // no input ever arrives
+    return;
+  }
+  t.end_ps = start + duration_ps(p, t);
+  if (p != kUart) ph.bus_free_ps = t.end_ps;
+}
+
+uint64_t Udma::next_event_ps() const {
+  uint64_t n = UINT64_MAX;
+  for (const Periph& ph : periph_)
+    for (const Channel& c : ph.ch)
+      if (c.active) n = std::min(n, c.active->end_ps);
+  return n;
+}
+
+void Udma::complete(unsigned p, unsigned rx_tx) {
+  Channel& c = periph_[p].ch[rx_tx];
+  Transfer t = *c.active;
+  uint8_t* l2 = l2_.data() + (t.saddr - l2_base_);
+  if (p == kUart) {
+    if (uart_) uart_(std::string_view(reinterpret_cast<const char*>(l2), t.size));
+  } else {
+    uint8_t* far = ext_memory(p, rx_tx, t);
+    bool to_l2 = rx_tx == 0;
+    if (to_l2) {
+      std::memmove(l2, far, t.size);
+      l2_.note_store(t.saddr - l2_base_, t.size);
+    } else {
+      std::memmove(far, l2, t.size);
+      if (p == kMemcpy) l2_.note_store(t.ext - l2_base_, t.size);
+    }
+  }
+  ++stats_.transfers;
+  stats_.bytes += t.size;
+  c.active.reset();
+  if (c.shadow) {
+    c.active = c.shadow;
+    c.shadow.reset();
+    schedule(p, rx_tx, t.end_ps);
+  } else if (t.cfg & kCfgContinuous) {
+    c.active = t;  // continuous mode: the same buffer again
+    schedule(p, rx_tx, t.end_ps);
+  }
+  if (soc_event_) soc_event_(2 * p + rx_tx, t.end_ps);
+}
+
+void Udma::advance(uint64_t ps) {
+  for (;;) {
+    uint64_t best = UINT64_MAX;
+    unsigned bp = 0, bc = 0;
+    for (unsigned p = 0; p < kPeriphs; ++p)
+      for (unsigned c = 0; c < 2; ++c) {
+        const auto& a = periph_[p].ch[c].active;
+        if (a && a->end_ps <= ps && a->end_ps < best) {
+          best = a->end_ps;
+          bp = p;
+          bc = c;
+        }
+      }
+    if (best == UINT64_MAX) return;
+    complete(bp, bc);
+  }
+}
+
+}  // namespace gap8::dma

@@ -1,0 +1,144 @@
+// The micro-DMA (gap8/FACTS.md E; SDK archi/udma/udma_v2.h, udma_hyper_v1.h): the SoC's
+// peripheral DMA at 0x1A102000, with the peripherals gap8sim models behind it.
+//
+// Layout: peripheral p has 0x80 bytes at +0x80 p: RX channel +0x00, TX channel +0x10, its own
+// registers from +0x20. A channel is SADDR +0x0 (L2 address), SIZE +0x4 (bytes), CFG +0x8 (bit 0
+// continuous, [2:1] data size, 4 EN on write / pending on read, 5 CLEAR on write / shadow busy on
+// read). Writing CFG with EN queues SADDR/SIZE: one transfer runs and one more waits in the shadow
+// registers; a third is a queue overflow. 0x780 is the clock gate (bit p enables peripheral p,
+// required before use), 0x784 the event-in register (stored, no effect).
+//
+// Peripherals:
+//   3 HyperBus: EXT_ADDR +0x20, EXT_CFG +0x24, MEM_CFG0..7 +0x28..+0x44 (stored). EXT_ADDR is read
+//     when a transfer is queued. Below 0x01000000 it addresses the 8 MB HyperRAM; from 0x01000000
+//     (the SDK's REG_MBR1) the 64 MB HyperFlash. RX reads the memory into L2, TX writes L2 to it. The
+//     flash's programming command sequence is not modelled: a TX write to flash lands as written.
+//     FACTS.md E mentions a REG_ACCESS bit 24, which would clash with MBR1; not modelled [U].
+//   4 UART: TX bytes go to a sink (stdout or a file); SETUP +0x24 ([31:16] clock divider) sets
+//     the bit time to (div + 1) SoC cycles, 10 bits per byte; STATUS +0x20 reads 0. An RX
+//     transfer never completes (there is no input).
+//   7 L2 <-> L2 copy [U: gap8sim's layout]: DST_ADDR +0x20, SRC_ADDR +0x24. A TX transfer copies
+//     SIZE bytes from SADDR to DST_ADDR, an RX transfer from SRC_ADDR to SADDR.
+//
+// Time: the uDMA runs on the SoC clock; every transfer's end time (ps) is known when it starts,
+// so the engine is a list of pending ends: next_event_ps() tells the SoC run loop when to call
+// advance(). A transfer's data moves at its end. Channels of one peripheral share its bus (the
+// HyperBus is half duplex); transfers start in queue order.
+//   HyperBus: duration = (hyper_latency_clk + ceil(size / hyper_bytes_per_clk)) bus clocks, the bus
+//   clock being min(SoC clock / hyper_clk_div, hyper_max_mhz). Defaults: 8-bit DDR = 2 B per clock,
+//   at most 125 MHz = 250 MB/s (FACTS.md E, power/CALIBRATION.md); 12 clocks of initial latency per
+//   transfer (HyperRAM's default 6-clock latency, doubled, as the SDK configures LATENCY0/1 = 6) [U].
+//   L2 copy: memcpy_bytes_per_cycle per SoC cycle (4: one 32-bit L2 access per cycle) [U].
+//
+// End of a transfer: SoC event 2p (RX) or 2p + 1 (TX) goes to the SoC event callback (the SoC
+// raises event 27 in the FC's event unit).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "memory/device.hpp"
+#include "memory/ram.hpp"
+
+namespace gap8::dma {
+
+struct UdmaConfig {
+  uint32_t hyper_bytes_per_clk = 2;     ///< 8-bit DDR (FACTS.md E)
+  uint32_t hyper_clk_div = 1;           ///< HyperBus clock = SoC clock / div ...
+  double hyper_max_mhz = 125.0;         ///< ... at most 125 MHz (CALIBRATION.md: 250 MB/s ceiling)
+  uint32_t hyper_latency_clk = 12;      ///< initial access latency per transfer, bus clocks [U]
+  uint32_t memcpy_bytes_per_cycle = 4;  ///< L2 <-> L2 copy [U]
+  uint32_t hyperram_size = 8u << 20;
+  uint32_t hyperflash_size = 64u << 20;
+};
+
+class Udma final : public memory::Device {
+ public:
+  static constexpr unsigned kPeriphs = 10;
+  static constexpr unsigned kHyper = 3, kUart = 4, kMemcpy = 7;
+  static constexpr uint32_t kFlashBase = 0x01000000;  ///< EXT_ADDR of the HyperFlash (SDK REG_MBR1)
+  using Sink = std::function<void(std::string_view)>;
+
+  /// l2 at l2_base: the only memory the uDMA reaches. soc_mhz: the SoC (uDMA) clock.
+  Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double soc_mhz);
+
+  const char* name() const override { return "uDMA"; }
+  uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
+  void write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) override;
+
+  /// The time of the master that touches a register, in ps.
+  void set_clock(std::function<uint64_t(const memory::Initiator&)> now_ps) { now_ps_ = std::move(now_ps); }
+  /// A transfer ended: SoC event `id` at time ps.
+  void set_soc_event(std::function<void(unsigned id, uint64_t ps)> f) { soc_event_ = std::move(f); }
+  /// Called when a transfer is queued (the run loop must not sleep past its end).
+  void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
+  void set_uart_sink(Sink s) { uart_ = std::move(s); }
+
+  /// The earliest pending transfer end in ps, or UINT64_MAX.
+  uint64_t next_event_ps() const;
+  /// Ends every transfer whose end is <= ps (moves its data, raises its event, starts the next).
+  void advance(uint64_t ps);
+
+  std::vector<uint8_t>& hyperram() {
+    ensure_memories();
+    return hyperram_;
+  }
+  std::vector<uint8_t>& hyperflash() {
+    ensure_memories();
+    return hyperflash_;
+  }
+  /// Loads a file at the start of the HyperFlash; throws NoInputError if it cannot be read,
+  /// BadInputError if it is larger than the flash.
+  void load_flash(const std::string& path);
+
+  struct Stats {
+    uint64_t transfers = 0, bytes = 0;
+  };
+  const Stats& stats() const { return stats_; }
+
+ private:
+  struct Transfer {
+    uint32_t saddr = 0, size = 0, cfg = 0;
+    uint32_t ext = 0;  ///< HyperBus EXT_ADDR or copy SRC/DST, captured when queued
+    uint64_t start_ps = 0, end_ps = UINT64_MAX;
+  };
+  struct Channel {
+    uint32_t saddr = 0, size = 0, cfg = 0;
+    std::optional<Transfer> active, shadow;
+  };
+  struct Periph {
+    std::array<Channel, 2> ch;  ///< 0 = RX, 1 = TX
+    std::array<uint32_t, 10> regs{};  ///< custom registers from +0x20
+    uint64_t bus_free_ps = 0;
+  };
+
+  void ensure_memories();
+  void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
+  void schedule(unsigned p, unsigned rx_tx, uint64_t now);
+  uint64_t duration_ps(unsigned p, const Transfer& t) const;
+  void complete(unsigned p, unsigned rx_tx);
+  uint8_t* ext_memory(unsigned p, unsigned rx_tx, const Transfer& t);
+  [[noreturn]] void fault(unsigned p, unsigned rx_tx, const Transfer& t, uint64_t now, const std::string& why) const;
+  [[noreturn]] void unmodelled(uint32_t offset, unsigned size, bool write) const;
+
+  UdmaConfig config_;
+  memory::Ram& l2_;
+  uint32_t l2_base_;
+  uint64_t soc_period_ps_;
+  uint64_t hyper_period_ps_;
+  std::array<Periph, kPeriphs> periph_{};
+  uint32_t clock_gate_ = 0, event_in_ = 0;
+  std::vector<uint8_t> hyperram_, hyperflash_;
+  Stats stats_;
+  std::function<uint64_t(const memory::Initiator&)> now_ps_;
+  std::function<void(unsigned, uint64_t)> soc_event_;
+  std::function<void()> on_activity_;
+  Sink uart_;
+};
+
+}  // namespace gap8::dma

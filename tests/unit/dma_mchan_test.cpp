@@ -1,0 +1,112 @@
+// The cluster DMA alone (dma/mchan.hpp): data, duration, back-to-back transfers, contention with a
+// scripted core requester, and the errors.
+#include <gtest/gtest.h>
+
+#include "cluster/tcdm_interconnect.hpp"
+#include "dma/mchan.hpp"
+#include "sim/error.hpp"
+
+namespace gap8::dma {
+namespace {
+
+constexpr uint32_t kL2 = 0x1C000000, kL1 = 0x10000000;
+
+struct Fixture {
+  memory::Ram l2{"L2", 64 * 1024};
+  memory::Ram l1{"L1", 64 * 1024};
+  memory::AddressSpace ext{"dma"};
+  MchanConfig cfg;
+  std::unique_ptr<Mchan> m;
+  std::vector<std::pair<uint32_t, uint64_t>> events;
+  Fixture() {
+    ext.map_ram(kL2, l2.size(), l2, 0, 1, "L2");
+    for (uint32_t i = 0; i < l2.size(); ++i) l2.data()[i] = static_cast<uint8_t>(i * 7 + 1);
+    m = std::make_unique<Mchan>(cfg, ext, l1, kL1);
+    m->set_notify([this](unsigned, uint32_t mask, uint64_t c) { events.push_back({mask, c}); });
+  }
+  MchanCommand cmd(uint32_t size, bool ext2loc, uint32_t loc = kL1, uint32_t e = kL2) {
+    MchanCommand c;
+    c.size = size;
+    c.ext2loc = ext2loc;
+    c.event = true;
+    c.loc = loc;
+    c.ext = e;
+    return c;
+  }
+};
+
+TEST(Mchan, Ext2LocDurationIsLatencyPlusBytesOverBandwidth) {
+  Fixture f;
+  f.m->push(2, 0, f.cmd(4096, true), 100);
+  EXPECT_TRUE(f.m->busy());
+  f.m->run_alone(100, 1'000'000);
+  EXPECT_FALSE(f.m->busy());
+  ASSERT_EQ(f.events.size(), 1u);
+  EXPECT_EQ(f.events[0].first, 1u << 2);
+  EXPECT_EQ(f.events[0].second, 100u + 19 + 4096 / 8);
+  EXPECT_EQ(0, std::memcmp(f.l1.data(), f.l2.data(), 4096));
+}
+
+TEST(Mchan, Loc2ExtAnd2dScatter) {
+  Fixture f;
+  for (uint32_t i = 0; i < 64; ++i) f.l1.data()[i + 3] = static_cast<uint8_t>(200 + i);
+  MchanCommand c = f.cmd(64, false, kL1 + 3, kL2 + 1000);
+  c.two_d = true;
+  c.stride = 20;
+  c.len = 8;
+  f.m->push(0, 0, c, 0);
+  f.m->run_alone(0, 1'000'000);
+  for (uint32_t j = 0; j < 64; ++j) EXPECT_EQ(f.l2.data()[1000 + (j / 8) * 20 + j % 8], static_cast<uint8_t>(200 + j)) << j;
+  EXPECT_EQ(f.l2.data()[1008], static_cast<uint8_t>(1008 * 7 + 1));  // the gap is untouched
+  // 8 lines of 8 bytes: one L2 cycle each, then the write response.
+  EXPECT_EQ(f.events.at(0).second, 8u + 19);
+}
+
+TEST(Mchan, TransfersInFlightShareTheL2Side) {
+  Fixture f;
+  f.m->push(0, 0, f.cmd(1024, true), 0);
+  f.m->push(0, 1, f.cmd(1024, true, kL1 + 2048, kL2 + 2048), 0);
+  f.m->run_alone(0, 1'000'000);
+  f.m->run_alone(f.events.at(0).second, 1'000'000);
+  ASSERT_EQ(f.events.size(), 2u);
+  EXPECT_EQ(f.events[0].second, 19u + 128);
+  EXPECT_EQ(f.events[1].second, 19u + 256);  // its bursts follow the first's on the L2 side
+}
+
+TEST(Mchan, BankConflictWithACoreCostsTheDmaOrTheCoreByRoundRobin) {
+  Fixture f;
+  cluster::TcdmInterconnect xbar(8 + f.cfg.tcdm_ports);
+  f.m->push(0, 0, f.cmd(256, true), 0);
+  uint64_t core_lost = 0;
+  for (uint64_t now = 0; f.m->busy(); ++now) {
+    xbar.post(0, 0);  // core 0 requests bank 0 every cycle
+    uint32_t posted = f.m->post(now, xbar, 8);
+    uint32_t losers = xbar.arbitrate();
+    if (losers & 1u) ++core_lost;
+    f.m->commit(now, posted, losers >> 8);
+  }
+  // 256 bytes = 64 beats, 4 of them in bank 0; the pointer was last moved by the core: the DMA wins.
+  EXPECT_EQ(core_lost, 4u);
+  EXPECT_EQ(f.m->stats().beat_conflicts, 0u);
+}
+
+TEST(Mchan, Errors) {
+  Fixture f;
+  EXPECT_THROW(f.m->push(0, 0, f.cmd(0, true), 5), GuestFault);
+  EXPECT_THROW(f.m->push(0, 0, f.cmd(16, true, kL1 + 0xFFF8), 5), GuestFault);
+  EXPECT_THROW(f.m->push(0, 0, f.cmd(16, true, kL1, 0x20000000), 5), GuestFault);
+  try {
+    f.m->push(3, 0, f.cmd(0, false), 42);
+    FAIL();
+  } catch (const GuestFault& e) {
+    EXPECT_STREQ(e.what(),
+                 "cluster DMA: size 0: LOC2EXT of 0 bytes, L1 0x10000000, external 0x1c000000 (queued by core "
+                 "CL3 at cluster cycle 42)");
+  }
+  f.m->push(0, 0, f.cmd(8, true), 0);
+  f.m->push(0, 1, f.cmd(8, true), 0);
+  EXPECT_THROW(f.m->push(0, 2, f.cmd(8, true), 0), GuestFault);  // per-core depth 2
+}
+
+}  // namespace
+}  // namespace gap8::dma
