@@ -25,7 +25,8 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
     // The core's own view of the cluster: L1 at its address and at 0x0, the test-and-set alias,
     // the peripherals at their address and at 0x00200000, and its demux window.
     for (uint32_t base : {kTcdmBase, kTcdmAlias}) {
-      v->map_ram(base, kTcdmSize, tcdm_, 0, config.tcdm_latency, base ? "L1" : "L1 (alias)");
+      v->map_ram(base, kTcdmSize, tcdm_, 0, config.tcdm_latency, base ? "L1" : "L1 (alias)",
+                 bank_accesses_[c].data());
       v->map_device(base + kTasOffset, kTcdmSize, tas_, config.tcdm_latency, "L1 test-and-set");
     }
     for (uint32_t base : {kPeriphBase, kPeriphAlias}) {
@@ -40,6 +41,10 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
     }
     cores_.push_back(std::make_unique<sim::Core>(fmt::format("CL{}", c), hartid, *v, decoder, timing));
     cores_.back()->set_icache(&icache_);
+    // A core woken while another runs alone may bring an earlier access: the lone run must yield.
+    cores_.back()->set_wake_hook([this] {
+      if (current_ != nullptr) current_->request_stop();
+    });
     raw.push_back(cores_.back().get());
     views_.push_back(std::move(v));
   }
@@ -68,6 +73,7 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
           fc_dma_wake_(cycle);
       });
   dma_.set_on_activity([this] {
+    if (current_ != nullptr) current_->request_stop();  // its lone run may now meet the DMA
     if (on_activity_) on_activity_();
   });
   eu_.set_external_clock([this] {
@@ -92,6 +98,7 @@ uint64_t Cluster::external_now() const { return external_now_ ? std::max(now_, e
 void Cluster::start_core(unsigned c, uint32_t pc) {
   sim::Core& core = *cores_[c];
   core.reset(pc);
+  at_access_ &= ~(1u << c);
   core.sleep_until(external_now());  // the core was off until now; counted as sleep (clock-gated)
   if (on_activity_) on_activity_();
 }
@@ -128,63 +135,112 @@ std::string Cluster::describe(unsigned i) const {
   return s;
 }
 
+void Cluster::check_halted(const sim::Core& core) const {
+  if (core.state() == sim::CoreState::kHalted) [[unlikely]]
+    throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
+                                 core.hart().pc, core.name()));
+}
+
+// Runs core c alone (see run_until) and records whether it stopped in front of a data access.
+void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
+  sim::Core& core = *cores_[c];
+  current_ = &core;
+  core.run(until, true, access_limit);
+  current_ = nullptr;
+  check_halted(core);
+  if (core.stopped_at_access() && core.state() == sim::CoreState::kRunning)
+    at_access_ |= 1u << c;
+  else
+    at_access_ &= ~(1u << c);
+}
+
 uint64_t Cluster::run_until(uint64_t until) {
   stop_ = false;
   const unsigned n = cores();
-  while (now_ < until && !stop_) {
-    // Cores that can issue this cycle; jump over cycles in which none can.
-    uint32_t ready = 0;
-    uint64_t earliest = UINT64_MAX;
+  while (!stop_) {
+    // 1. Every running core that is not already stopped in front of a data access runs alone up to
+    //    its next one: what it executes before that touches only its own registers.
+    uint32_t running = 0;
+    uint64_t t[ClusterCtrl::kCores];
     for (unsigned c = 0; c < n; ++c) {
       sim::Core& core = *cores_[c];
       if (core.state() != sim::CoreState::kRunning) continue;
-      if (core.cycle() <= now_) {
-        core.sleep_until(now_);  // woken for a cycle that has already begun elsewhere
-        ready |= 1u << c;
-      } else {
-        earliest = std::min(earliest, core.cycle());
+      if (core.cycle() < now_) core.sleep_until(now_);  // woken for a cycle already under way
+      if (!(at_access_ & (1u << c)) && core.cycle() < until) {
+        run_alone(c, until, 0);
+        if (stop_) return now_;
+      }
+      if (core.state() == sim::CoreState::kRunning) {
+        running |= 1u << c;
+        t[c] = core.cycle();
       }
     }
-    if (ready == 0) {
-      if (dma_.busy()) {
-        // No core can request a bank before `earliest`: the DMA runs alone until then (or until a
-        // transfer ends, whose event may wake a core).
-        now_ = dma_.run_alone(now_, std::min(earliest, until));
-        continue;
+    // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`.
+    const uint64_t dma_at = dma_.busy() ? dma_.next_cycle(now_) : UINT64_MAX;
+    if (running == 0 && dma_at == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
+    // 2. The earliest access, and the next one after it.
+    uint64_t first = UINT64_MAX, second = UINT64_MAX;
+    uint32_t tied = 0;
+    for (uint32_t r = running; r != 0; r &= r - 1) {
+      unsigned c = static_cast<unsigned>(std::countr_zero(r));
+      if (t[c] < first) {
+        second = first;
+        first = t[c];
+        tied = 1u << c;
+      } else if (t[c] == first) {
+        tied |= 1u << c;
+      } else if (t[c] < second) {
+        second = t[c];
       }
-      if (earliest == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
-      now_ = std::min(earliest, until);
+    }
+    if (std::min(first, dma_at) >= until) {
+      now_ = until;
+      break;
+    }
+    if (dma_at < first) {
+      // No core reaches a bank before `first`: the DMA runs alone until then (or until a transfer
+      // ends, whose event may wake a core).
+      now_ = dma_.run_alone(std::max(now_, dma_at), std::min(first, until));
       continue;
     }
-    // Phase 1: post the L1 requests of this cycle. Phases 2-3: arbitrate; losers retry next cycle.
+    now_ = first;
+    second = std::min(second, dma_at);
+    if ((tied & (tied - 1)) == 0 && dma_at != first) {
+      // 3a. One core alone is earliest: no other access can meet its accesses in a bank until
+      //     cycle `second`, so it runs on, accesses included, until its next access at or after
+      //     `second` (or until someone is woken, which may bring an earlier access).
+      run_alone(static_cast<unsigned>(std::countr_zero(tied)), until, second);
+      if (stop_) return now_;
+      continue;
+    }
+    // 3b. Several cores issue an access in the same cycle: the interconnect's phases. Post the L1
+    //     requests, arbitrate (losers retry next cycle), commit in core order. A winner's commit
+    //     is a run alone that executes its access (issued this cycle, before now + 1) and stops in
+    //     front of its next one, which issues in a later cycle.
     uint32_t requested = 0;
-    for (uint32_t r = ready; r != 0; r &= r - 1) {
+    for (uint32_t r = tied; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));
-      sim::Core& core = *cores_[c];
-      int bank = core.next_access_bank(kTcdmBase, kTcdmSize);
-      if (bank < 0) bank = core.next_access_bank(kTcdmAlias, kTcdmSize);
-      if (bank >= 0) {
-        xbar_.post(c, static_cast<unsigned>(bank));
+      uint32_t addr = cores_[c]->pending_access_addr();
+      if (addr - kTcdmBase < kTcdmSize || addr - kTcdmAlias < kTcdmSize) {
+        xbar_.post(c, TcdmInterconnect::bank_of(addr));
         requested |= 1u << c;
       }
     }
-    uint32_t dma_posted = dma_.busy() ? dma_.post(now_, xbar_, n) : 0;
-    uint32_t losers = (requested | dma_posted) != 0 ? xbar_.arbitrate() : 0;
-    if (dma_posted != 0) dma_.commit(now_, dma_posted, losers >> n);
-    else if (dma_.busy()) dma_.commit(now_, 0, 0);
-    // Phase 4: commit, in core order (the order cannot change a result: see tcdm_interconnect.hpp).
-    for (uint32_t r = ready; r != 0; r &= r - 1) {
+    uint32_t dma_posted = dma_at == first ? dma_.post(now_, xbar_, n) : 0;
+    uint32_t losers = ((requested & (requested - 1)) != 0 || (requested != 0 && dma_posted != 0))
+                          ? xbar_.arbitrate()
+                          : (xbar_.clear(), 0u);
+    if (dma_at == first) dma_.commit(now_, dma_posted, losers >> n);
+    for (uint32_t r = tied; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));
       sim::Core& core = *cores_[c];
-      if (losers & (1u << c))
+      if (losers & (1u << c)) {
         core.stall(1, &sim::CoreStats::tcdm_conflict);
-      else
-        core.step();
-      if (core.state() == sim::CoreState::kHalted)
-        throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
-                                     core.hart().pc, core.name()));
+      } else {
+        run_alone(c, until, first + 1);
+        if (stop_) return now_;
+      }
     }
-    ++now_;
   }
   return now_;
 }

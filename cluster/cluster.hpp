@@ -5,10 +5,14 @@
 // are its own); the SoC (sim/soc/gap8_soc.cpp) adds the SoC side (L2, peripherals) to each view and
 // maps the cluster into the FC's view.
 //
-// The scheduler advances one cluster cycle at a time, in the interconnect's fixed phases: every core
-// ready this cycle posts its TCDM request (if its next instruction is an L1 load or store), the banks
-// arbitrate, losers stall a cycle, and the rest execute their instruction in core order. Cores that
-// sleep are not visited; when no core is ready the clock jumps to the next ready core.
+// The scheduler: every running core first runs alone up to its next data access (the instructions
+// before it touch only the core's own registers, so they cannot interact with another core). Then
+// the cores whose access issues earliest, all in the same cycle, go through the interconnect's fixed
+// phases: each posts its TCDM request (if the access is to L1), the banks arbitrate, losers stall a
+// cycle and retry, and the rest execute their access in core order. So every data access of every
+// core happens in global cycle order, exactly as a cycle-by-cycle loop would order them, but the host
+// only does the cross-core work once per access instead of once per core per cycle. Cores that sleep
+// are not visited.
 #pragma once
 
 #include <array>
@@ -64,6 +68,8 @@ class Cluster {
   memory::Ram& tcdm() { return tcdm_; }
   EventUnit& event_unit() { return eu_; }
   TcdmInterconnect& interconnect() { return xbar_; }
+  /// Accesses of core c to TCDM bank b (every access, contended or not).
+  uint64_t bank_accesses(unsigned c, unsigned b) const { return bank_accesses_[c][b]; }
   ClusterCtrl& ctrl() { return ctrl_; }
   memory::ICache& icache() { return icache_; }
   dma::Mchan& dma() { return dma_; }
@@ -107,6 +113,8 @@ class Cluster {
 
  private:
   uint64_t external_now() const;
+  void run_alone(unsigned c, uint64_t until, uint64_t access_limit);
+  void check_halted(const sim::Core& core) const;
   void start_core(unsigned c, uint32_t pc);
 
   ClusterConfig config_;
@@ -127,6 +135,9 @@ class Cluster {
   std::function<void(uint64_t)> fc_dma_wake_;
   uint64_t now_ = 0;
   bool stop_ = false;
+  uint32_t at_access_ = 0;  ///< cores stopped in front of their next data access
+  sim::Core* current_ = nullptr;  ///< the core running alone, if any
+  std::array<std::array<uint64_t, TcdmInterconnect::kBanks>, ClusterCtrl::kCores> bank_accesses_{};
   std::function<uint64_t()> external_now_;
   std::function<void()> on_activity_;
 };

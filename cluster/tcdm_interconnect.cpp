@@ -28,9 +28,10 @@ uint32_t TcdmInterconnect::arbitrate() {
       winner = static_cast<unsigned>(std::countr_zero(at_or_after != 0 ? at_or_after : req));
       uint32_t lost = req & ~(1u << winner);
       losers |= lost;
-      unsigned nlost = static_cast<unsigned>(std::popcount(lost));
-      banks_[b].conflicts += nlost;
-      for (uint32_t l = lost; l != 0; l &= l - 1) ++requesters_[static_cast<unsigned>(std::countr_zero(l))].conflicts;
+      for (uint32_t l = lost; l != 0; l &= l - 1) {
+        ++banks_[b].conflicts;
+        ++requesters_[static_cast<unsigned>(std::countr_zero(l))].conflicts;
+      }
     }
     next_priority_[b] = static_cast<uint8_t>((winner + 1) % nreq_);
     ++banks_[b].accesses;

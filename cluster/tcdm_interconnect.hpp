@@ -35,7 +35,14 @@ class TcdmInterconnect {
   /// Phases 2-3: grants one requester per requested bank; returns the mask of requesters that lost
   /// (they must retry next cycle). Clears the posted requests.
   uint32_t arbitrate();
+  /// Drops the posted requests without arbitrating (a cycle with a single requester).
+  void clear() {
+    for (uint32_t b = busy_banks_; b != 0; b &= b - 1) requests_[static_cast<unsigned>(__builtin_ctz(b))] = 0;
+    busy_banks_ = 0;
+  }
 
+  /// Counted over arbitrated cycles (cycles with two or more requesters); the cluster counts every
+  /// access per core and bank (Cluster::bank_accesses).
   struct BankStats {
     uint64_t accesses = 0;
     uint64_t conflicts = 0;  ///< requests that lost (one per losing requester per cycle)

@@ -31,7 +31,7 @@ bool overlaps(uint32_t a, uint32_t asz, uint32_t b, uint32_t bsz) {
 }  // namespace
 
 void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset,
-                           uint32_t latency, std::string name) {
+                           uint32_t latency, std::string name, uint64_t* bank_counts) {
   if (uint64_t{offset} + size > ram.size())
     throw std::logic_error(fmt::format("window {} exceeds RAM {}", name, ram.name()));
   auto w = std::make_unique<Window>();
@@ -42,6 +42,7 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w->ram_offset = offset;
   w->latency = latency;
   w->name = std::move(name);
+  w->bank_counts = bank_counts;
   windows_.push_back(std::move(w));
   relink();
 }
@@ -117,6 +118,7 @@ uint32_t AddressSpace::access(uint32_t addr, uint32_t value, unsigned size, bool
   }
   if (count_latency) stall_ += w->latency - 1;
   if (w->host != nullptr) {
+    if (count_latency && w->bank_counts != nullptr) ++w->bank_counts[(off >> 2) & 15];
     if (write) {
       std::memcpy(w->host + off, &value, size);
       w->ram->note_store(w->ram_offset + off, size);

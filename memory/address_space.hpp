@@ -36,6 +36,9 @@ struct Window {
   uint32_t latency = 1;    ///< cycles per access from this view
   std::string name;
   const Window* next = nullptr;  ///< the next window starting in the same chunk, by base
+  /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15), or nullptr:
+  /// the cluster counts each core's accesses to each TCDM bank here.
+  uint64_t* bank_counts = nullptr;
 };
 
 class AddressSpace {
@@ -51,7 +54,7 @@ class AddressSpace {
 
   /// Maps [base, base+size) to ram[offset...]. Windows must not overlap.
   void map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
-               std::string name);
+               std::string name, uint64_t* bank_counts = nullptr);
   void map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency, std::string name);
 
   /// The window holding addr, or nullptr.
@@ -78,6 +81,7 @@ class AddressSpace {
       T v;
       std::memcpy(&v, w->host + off, sizeof(T));
       stall_ += w->latency - 1;
+      if (w->bank_counts != nullptr) ++w->bank_counts[(off >> 2) & 15];
       return v;
     }
     return static_cast<T>(slow_load(addr, sizeof(T)));
@@ -91,6 +95,7 @@ class AddressSpace {
       std::memcpy(w->host + off, &value, sizeof(T));
       w->ram->note_store(w->ram_offset + off, sizeof(T));
       stall_ += w->latency - 1;
+      if (w->bank_counts != nullptr) ++w->bank_counts[(off >> 2) & 15];
       return;
     }
     slow_store(addr, static_cast<uint32_t>(value), sizeof(T));

@@ -17,13 +17,14 @@ ICache::ICache(std::string name, const ICacheConfig& cfg)
   sets_ = cfg.size_bytes / (cfg.line_bytes * cfg.ways);
   if (!std::has_single_bit(sets_)) throw std::invalid_argument(name_ + ": the number of sets must be a power of two");
   lines_.resize(static_cast<size_t>(sets_) * cfg.ways);
+  mru_.resize(sets_, 0);
 }
 
 void ICache::flush() {
   for (Line& l : lines_) l.valid = false;
 }
 
-uint32_t ICache::fetch(uint32_t pc, uint64_t now) {
+uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
   bool cacheable = false;
   for (const Range& r : ranges_)
     if (pc - r.base < r.size) cacheable = true;
@@ -40,6 +41,7 @@ uint32_t ICache::fetch(uint32_t pc, uint64_t now) {
     Line& l = ways[w];
     if (l.valid && l.tag == line) {
       l.last_use = use_clock_;
+      mru_[set] = static_cast<uint8_t>(w);
       if (l.ready_at > now) {
         ++stats_.refill_waits;
         return static_cast<uint32_t>(l.ready_at - now);
@@ -49,6 +51,7 @@ uint32_t ICache::fetch(uint32_t pc, uint64_t now) {
     if (!l.valid || (victim->valid && l.last_use < victim->last_use)) victim = &l;
   }
   ++stats_.misses;
+  mru_[set] = static_cast<uint8_t>(victim - ways);
   victim->valid = true;
   victim->tag = line;
   victim->last_use = use_clock_;

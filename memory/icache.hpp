@@ -46,7 +46,17 @@ class ICache {
   void add_cacheable(uint32_t base, uint32_t size) { ranges_.push_back({base, size}); }
 
   /// A core fetches from the line holding pc at cycle `now`: returns the stall cycles.
-  uint32_t fetch(uint32_t pc, uint64_t now);
+  uint32_t fetch(uint32_t pc, uint64_t now) {
+    // The common case inline: a hit on a ready line in the first way checked.
+    uint32_t line = pc >> line_shift_;
+    Line& l = lines_[static_cast<size_t>(line & (sets_ - 1)) * cfg_.ways + mru_[line & (sets_ - 1)]];
+    if (enabled_ && l.valid && l.tag == line && l.ready_at <= now) {
+      ++stats_.lookups;
+      l.last_use = ++use_clock_;
+      return 0;
+    }
+    return fetch_slow(pc, now);
+  }
 
   void set_enabled(bool on) { enabled_ = on; }
   bool enabled() const { return enabled_; }
@@ -64,12 +74,14 @@ class ICache {
   struct Range {
     uint32_t base, size;
   };
+  uint32_t fetch_slow(uint32_t pc, uint64_t now);
 
   std::string name_;
   ICacheConfig cfg_;
   unsigned line_shift_;
   uint32_t sets_;
   std::vector<Line> lines_;  ///< sets_ x ways
+  std::vector<uint8_t> mru_;  ///< most recently used way per set
   std::vector<Range> ranges_;
   bool enabled_;
   uint64_t use_clock_ = 0;

@@ -298,9 +298,19 @@ template <bool kTrace>
   return cost;
 }
 
-template <bool kTrace>
+template <bool kTrace, bool kStopAtMemory>
 void Core::loop() {
-  while (hart_.cycle < until_) step_inline<kTrace>();
+  while (hart_.cycle < until_) {
+    if constexpr (kStopAtMemory) {
+      const isa::DecodedInsn& d = fetch_fast(hart_.pc);
+      if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
+        at_access_ = true;
+        access_addr_ = isa::effective_address(hart_, d);
+        return;
+      }
+    }
+    step_inline<kTrace>();
+  }
 }
 
 void Core::handle_illegal_csr(const isa::IllegalCsr& e) {
@@ -335,25 +345,28 @@ void Core::wake(uint64_t cycle) {
   if (state_ != CoreState::kSleeping) return;
   state_ = CoreState::kRunning;
   sleep_until(cycle);
+  if (wake_hook_) wake_hook_();
 }
 
-int Core::next_access_bank(uint32_t base, uint32_t size) {
+int Core::next_access_bank(uint32_t base, uint32_t alias, uint32_t size) {
   const isa::DecodedInsn& d = fetch_fast(hart_.pc);
   if (!(d.tags & (isa::tag::kLoad | isa::tag::kStore))) return -1;
   uint32_t addr = isa::effective_address(hart_, d);
-  if (addr - base >= size) return -1;
+  if (addr - base >= size && addr - alias >= size) return -1;
   return static_cast<int>((addr >> 2) & 15);
 }
 
-uint64_t Core::run(uint64_t until) {
+uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
+  at_access_ = false;
   if (state_ != CoreState::kRunning) return hart_.cycle;
   until_ = until;
+  access_limit_ = access_limit;
   for (;;) {
     try {
       if (tracer_ != nullptr)
-        loop<true>();
+        stop_at_memory ? loop<true, true>() : loop<true, false>();
       else
-        loop<false>();
+        stop_at_memory ? loop<false, true>() : loop<false, false>();
       return hart_.cycle;
     } catch (const isa::IllegalCsr& e) {
       handle_illegal_csr(e);
@@ -375,7 +388,9 @@ void Core::sleep_until(uint64_t cycle) {
   }
 }
 
-template void Core::loop<true>();
-template void Core::loop<false>();
+template void Core::loop<true, true>();
+template void Core::loop<true, false>();
+template void Core::loop<false, true>();
+template void Core::loop<false, false>();
 
 }  // namespace gap8::sim

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -84,7 +85,13 @@ class Core {
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
   /// Throws GuestFault for an illegal instruction (unless the hart traps them), an unmapped access
   /// or a fetch outside RAM, with the core's name and the PC in the message.
-  uint64_t run(uint64_t until);
+  /// With stop_at_memory, also returns before a load or store that would issue at or after cycle
+  /// access_limit (the cluster's scheduler runs a core alone while its data accesses come before
+  /// every other core's: data accesses are the only instructions that interact with other cores).
+  uint64_t run(uint64_t until, bool stop_at_memory = false, uint64_t access_limit = 0);
+  /// After run(..., true): whether it stopped in front of a data access, and its address.
+  bool stopped_at_access() const { return at_access_; }
+  uint32_t pending_access_addr() const { return access_addr_; }
   /// Makes run() return after the current instruction (e.g. the program wrote its exit status).
   void request_stop() { until_ = 0; }
 
@@ -101,6 +108,7 @@ class Core {
   /// Wakes a sleeping core so that it issues again at `cycle` (its clock jumps there; the gap is
   /// sleep). A core already running is not affected.
   void wake(uint64_t cycle);
+  void set_wake_hook(std::function<void()> f) { wake_hook_ = std::move(f); }
   /// Called by a device during the current store (the profiler's region markers,
   /// sim/profile/region_device.hpp): the store is free. It adds no cycle to the core's clock and
   /// no count to its statistics (not even an instruction), as if it were not in the program; stalls
@@ -113,14 +121,15 @@ class Core {
     stats_.*bucket += cycles;
   }
   /// The TCDM bank of the data access the next instruction will make, if it is a load or store
-  /// whose address falls in [base, base + size); -1 otherwise. For the cluster's arbitration.
-  int next_access_bank(uint32_t base, uint32_t size);
+  /// whose address falls in [base, base + size) or [alias, alias + size); -1 otherwise. For the
+  /// cluster's arbitration.
+  int next_access_bank(uint32_t base, uint32_t alias, uint32_t size);
 
   /// The predecoded instruction at pc (decoding it if needed); throws GuestFault if pc is not in RAM.
   const isa::DecodedInsn& fetch(uint32_t pc);
 
  private:
-  template <bool kTrace>
+  template <bool kTrace, bool kStopAtMemory>
   void loop();
   template <bool kTrace>
   uint32_t step_inline();
@@ -145,6 +154,10 @@ class Core {
   memory::ICache* icache_ = nullptr;
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
   uint64_t until_ = 0;
+  uint64_t access_limit_ = 0;
+  bool at_access_ = false;     ///< run(..., stop_at_memory) returned in front of a data access
+  uint32_t access_addr_ = 0;   ///< that access's address
+  std::function<void()> wake_hook_;
 
   // Current code window: [code_base_, code_base_ + code_size_) maps onto code_slots_.
   uint32_t code_base_ = 0;

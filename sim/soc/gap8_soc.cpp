@@ -15,6 +15,8 @@ void write_to_stdout(std::string_view s) {
   std::fwrite(s.data(), 1, s.size(), stdout);
   std::fflush(stdout);
 }
+/// a / b rounded up, without overflowing for a near UINT64_MAX (an unlimited run).
+uint64_t ceil_div(uint64_t a, uint64_t b) { return a / b + (a % b != 0); }
 uint64_t period_ps(double mhz) {
   if (!(mhz > 0)) throw std::invalid_argument("clock frequencies must be positive");
   return static_cast<uint64_t>(std::llround(1e6 / mhz));
@@ -84,14 +86,14 @@ Gap8Soc::Gap8Soc(SocConfig config)
   // Clock-domain crossings: the FC's clock in cluster cycles and back.
   cluster_->set_external_clock([this] { return fc_ps() / cl_period_ps_; });
   cluster_->set_on_activity([this] { fc_->request_stop(); });
-  fc_eu_.set_external_clock([this] { return (cl_ps() + fc_period_ps_ - 1) / fc_period_ps_; });
+  fc_eu_.set_external_clock([this] { return ceil_div(cl_ps(), fc_period_ps_); });
 
   // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 in the
   // FC's event unit [U: the SDK's FC side polls STATUS]; its back-pressure blocks the FC.
   memory::AddressSpace& dv = cluster_->dma_view();
   dv.map_ram(kL2Base, kL2Size, l2_, 0, 1, "L2");
   dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");
-  auto cl_to_fc = [this](uint64_t cycle) { return (cycle * cl_period_ps_ + fc_period_ps_ - 1) / fc_period_ps_; };
+  auto cl_to_fc = [this](uint64_t cycle) { return ceil_div(cycle * cl_period_ps_, fc_period_ps_); };
   cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle) { fc_eu_.trigger(1, cluster::event::kDma0, cl_to_fc(cycle)); },
                        [this] { fc_->block(); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
 
@@ -99,7 +101,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   // line: every uDMA event is forwarded, no FIFO of event ids is modelled).
   udma_.set_clock([this](const memory::Initiator& who) { return now_ps(who); });
   udma_.set_soc_event([this](unsigned, uint64_t ps) {
-    fc_eu_.trigger(1, cluster::event::kSocEvent, (ps + fc_period_ps_ - 1) / fc_period_ps_);
+    fc_eu_.trigger(1, cluster::event::kSocEvent, ceil_div(ps, fc_period_ps_));
   });
   udma_.set_on_activity([this] { fc_->request_stop(); });
   if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
@@ -180,11 +182,11 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     if (fc_active && (!cl_active || t_fc <= t_cl)) {
       uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
       target = std::min(target, t_ev);
-      fc.run((target + fc_period_ps_ - 1) / fc_period_ps_);
+      fc.run(ceil_div(target, fc_period_ps_));
     } else {
       uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
       target = std::min(target, t_ev);
-      cl.run_until((target + cl_period_ps_ - 1) / cl_period_ps_);
+      cl.run_until(ceil_div(target, cl_period_ps_));
     }
   }
   stdout_.flush();

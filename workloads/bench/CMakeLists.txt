@@ -6,3 +6,5 @@ if(GAP8_FC_COMPUTE_REPS)
 else()
   gap8_test(fc_compute EXIT 0 SOURCES fc_compute.c)
 endif()
+# The 8-core benchmark kernel (tools/bench: gap8sim-bench).
+gap8_program(cl_compute cl_compute.c)
