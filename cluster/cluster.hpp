@@ -10,9 +10,13 @@
 // the cores whose access issues earliest, all in the same cycle, go through the interconnect's fixed
 // phases: each posts its TCDM request (if the access is to L1), the banks arbitrate, losers stall a
 // cycle and retry, and the rest execute their access in core order. So every data access of every
-// core happens in global cycle order, exactly as a cycle-by-cycle loop would order them, but the host
-// only does the cross-core work once per access instead of once per core per cycle. Cores that sleep
-// are not visited.
+// core happens in global cycle order, as a cycle-by-cycle loop would order them, but the host only
+// does the cross-core work once per access instead of once per core per cycle. Cores that sleep are
+// not visited. One shared state is touched outside data accesses: the shared instruction cache.
+// Its lookups carry the fetching core's cycle (a refill is ready at that cycle + penalty), but a core
+// running ahead fills and ages lines before a core that is behind in time looks them up, so LRU
+// order and refill waits can differ slightly from a strictly cycle-ordered model (seen: 1% of the
+// TCDM-conflict cycles of the 8-core benchmark).
 #pragma once
 
 #include <array>
