@@ -91,7 +91,7 @@ int run(int argc, char** argv) {
   unsigned top_functions = 0;
   std::vector<std::string> timing_overrides;
   uint64_t max_cycles = kDefaultMaxCycles;
-  double fc_mhz = 50.0;
+  double fc_mhz = 50.0, cl_mhz = 100.0;
   // clang-format off
   opts.add_options()
       ("help,h", "print this help and exit")
@@ -112,7 +112,8 @@ int run(int argc, char** argv) {
       ("budget", po::value<std::string>(&budget_path),
        "check the cycle budgets of a JSON budget file (exit code 75 when one is exceeded)")
       ("junit", po::value<std::string>(&junit_path), "write the budget results as JUnit XML")
-      ("fc-mhz", po::value<double>(&fc_mhz)->default_value(50.0), "FC clock in MHz (simulated time)")
+      ("fc-mhz", po::value<double>(&fc_mhz)->default_value(50.0), "FC clock in MHz")
+      ("cl-mhz", po::value<double>(&cl_mhz)->default_value(100.0), "cluster clock in MHz")
       ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
       ("flash", po::value<std::string>(), "load FILE at the start of the 64 MB HyperFlash (uDMA HyperBus)")
       ("uart", po::value<std::string>(), "write the UART's TX bytes to FILE (default: stdout)")
@@ -176,11 +177,12 @@ int run(int argc, char** argv) {
     spdlog::error("no program given (usage: gap8sim [options] program.elf)");
     return static_cast<int>(ExitCode::kUsage);
   }
-  if (fc_mhz <= 0) {
-    spdlog::error("--fc-mhz must be positive");
+  if (!(fc_mhz > 0) || !(cl_mhz > 0)) {
+    spdlog::error("--fc-mhz and --cl-mhz must be positive");
     return static_cast<int>(ExitCode::kUsage);
   }
   cfg.fc_mhz = fc_mhz;
+  cfg.cl_mhz = cl_mhz;
   cfg.illegal_traps = vm.count("trap-illegal") != 0;
   if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
   if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
