@@ -325,20 +325,31 @@ void Core::handle_illegal_csr(const isa::IllegalCsr& e) {
   hart_.pc = hart_.npc;
 }
 
-uint32_t Core::step() {
+// Runs body; turns what the semantics and the memory system throw into the core's own handling:
+// an illegal CSR traps (or faults) and returns false so that the caller resumes after the trap;
+// other faults get the core's name and PC.
+template <typename F>
+bool Core::guarded(F&& body) {
   try {
-    return tracer_ != nullptr ? step_inline<true>() : step_inline<false>();
+    body();
+    return true;
   } catch (const isa::IllegalCsr& e) {
     handle_illegal_csr(e);
-    return 1;
+    return false;
   } catch (const isa::IllegalInstruction& e) {
     fault(e.len == 2 ? fmt::format("illegal instruction 0x{:04x}", e.word)
                      : fmt::format("illegal instruction 0x{:08x}", e.word));
   } catch (const CoreFault&) {
     throw;
   } catch (const GuestFault& e) {
-    fault(e.what());
+    fault(e.what());  // an access fault from the memory system or a device: add PC and core
   }
+}
+
+uint32_t Core::step() {
+  uint32_t cycles = 1;
+  guarded([&] { cycles = tracer_ != nullptr ? step_inline<true>() : step_inline<false>(); });
+  return cycles;
 }
 
 void Core::wake(uint64_t cycle) {
@@ -348,36 +359,19 @@ void Core::wake(uint64_t cycle) {
   if (wake_hook_) wake_hook_();
 }
 
-int Core::next_access_bank(uint32_t base, uint32_t alias, uint32_t size) {
-  const isa::DecodedInsn& d = fetch_fast(hart_.pc);
-  if (!(d.tags & (isa::tag::kLoad | isa::tag::kStore))) return -1;
-  uint32_t addr = isa::effective_address(hart_, d);
-  if (addr - base >= size && addr - alias >= size) return -1;
-  return static_cast<int>((addr >> 2) & 15);
-}
-
 uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
   at_access_ = false;
   if (state_ != CoreState::kRunning) return hart_.cycle;
   until_ = until;
   access_limit_ = access_limit;
   for (;;) {
-    try {
+    bool done = guarded([&] {
       if (tracer_ != nullptr)
         stop_at_memory ? loop<true, true>() : loop<true, false>();
       else
         stop_at_memory ? loop<false, true>() : loop<false, false>();
-      return hart_.cycle;
-    } catch (const isa::IllegalCsr& e) {
-      handle_illegal_csr(e);
-    } catch (const isa::IllegalInstruction& e) {
-      fault(e.len == 2 ? fmt::format("illegal instruction 0x{:04x}", e.word)
-                       : fmt::format("illegal instruction 0x{:08x}", e.word));
-    } catch (const CoreFault&) {
-      throw;
-    } catch (const GuestFault& e) {
-      fault(e.what());  // an access fault from the memory system or a device: add PC and core
-    }
+    });
+    if (done) return hart_.cycle;
   }
 }
 

@@ -120,10 +120,6 @@ class Core {
     hart_.cycle += cycles;
     stats_.*bucket += cycles;
   }
-  /// The TCDM bank of the data access the next instruction will make, if it is a load or store
-  /// whose address falls in [base, base + size) or [alias, alias + size); -1 otherwise. For the
-  /// cluster's arbitration.
-  int next_access_bank(uint32_t base, uint32_t alias, uint32_t size);
 
   /// The predecoded instruction at pc (decoding it if needed); throws GuestFault if pc is not in RAM.
   const isa::DecodedInsn& fetch(uint32_t pc);
@@ -134,6 +130,8 @@ class Core {
   template <bool kTrace>
   uint32_t step_inline();
   void handle_illegal_csr(const isa::IllegalCsr& e);
+  template <typename F>
+  bool guarded(F&& body);
   const isa::DecodedInsn& fetch_fast(uint32_t pc);
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
