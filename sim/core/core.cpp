@@ -256,7 +256,8 @@ template <bool kTrace>
     bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
     divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
   }
-  const uint32_t saved_rd = h.x[d.rd];  // restored if a device blocks the instruction
+  const uint32_t saved_rd = h.x[d.rd];    // restored if a device blocks the instruction,
+  const uint32_t saved_rs1 = h.x[d.rs1];  // with a post-increment's base, so the replay is exact
   h.npc = pc + d.len;
   d.exec(h, d);
   h.x[0] = 0;
@@ -264,6 +265,7 @@ template <bool kTrace>
     if (blocked_) [[unlikely]] {
       // An event-unit wait: undo the load, sleep, replay it when woken.
       blocked_ = false;
+      h.x[d.rs1] = saved_rs1;
       h.x[d.rd] = saved_rd;
       h.x[0] = 0;
       h.npc = pc;
