@@ -226,7 +226,9 @@ void Mchan::move_beat(Transfer& t, uint32_t beat) {
   ++stats_.beats;
 }
 
-uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned first_id) {
+// The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
+// and returns how many.
+unsigned Mchan::select_beats(uint64_t now) {
   unsigned port = 0;
   for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
     Transfer& t = queue_[i];
@@ -234,12 +236,20 @@ uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned fir
       if (t.ahead_done & (1u << k)) continue;
       uint32_t beat = t.next_beat + k;
       if (beat_ready(t, beat) > now) break;
-      xbar.post(first_id + port, cluster::TcdmInterconnect::bank_of((t.first_word + beat) * 4));
       ports_[port] = {i, beat};
       ++port;
     }
   }
-  return port == 0 ? 0 : (1u << port) - 1u;
+  return port;
+}
+
+uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned first_id) {
+  unsigned ports = select_beats(now);
+  for (unsigned p = 0; p < ports; ++p) {
+    const Transfer& t = queue_[ports_[p].transfer];
+    xbar.post(first_id + p, cluster::TcdmInterconnect::bank_of((t.first_word + ports_[p].beat) * 4));
+  }
+  return ports == 0 ? 0 : (1u << ports) - 1u;
 }
 
 void Mchan::commit(uint64_t now, uint32_t posted, uint32_t lost) {
@@ -301,18 +311,8 @@ uint64_t Mchan::run_alone(uint64_t now, uint64_t until) {
     uint64_t c = next_cycle(now);
     if (c >= until) return until;
     now = c;
-    // One cycle with no other requester: every posted beat is granted.
-    unsigned port = 0;
-    for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
-      Transfer& t = queue_[i];
-      for (uint32_t k = 0; k < 32 && t.next_beat + k < t.beats && port < config_.tcdm_ports; ++k) {
-        if (t.ahead_done & (1u << k)) continue;
-        uint32_t beat = t.next_beat + k;
-        if (beat_ready(t, beat) > now) break;
-        ports_[port] = {i, beat};
-        ++port;
-      }
-    }
+    // One cycle with no other requester: every selected beat is granted.
+    unsigned port = select_beats(now);
     size_t before = queue_.size();
     commit(now, port == 0 ? 0 : (1u << port) - 1u, 0);
     ++now;

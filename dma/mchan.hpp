@@ -118,6 +118,7 @@ class Mchan {
   uint32_t post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned first_id);
   /// Phase 4: the posted beats not in `lost` (same relative mask) are done.
   void commit(uint64_t now, uint32_t posted, uint32_t lost);
+
   /// Advances through cycles [now, until) with no other TCDM requester; stops early at the end of
   /// a transfer (its event may wake a core). Returns the cycle reached.
   uint64_t run_alone(uint64_t now, uint64_t until);
@@ -192,6 +193,7 @@ class Mchan {
   uint32_t busy_counters_ = 0;  ///< STATUS: allocated and not yet ended
   uint32_t allocated_ = 0;      ///< counters allocated and not yet freed
   uint32_t waiting_ = 0;        ///< channels whose command store is back-pressured
+  unsigned select_beats(uint64_t now);
   struct PortBeat {
     unsigned transfer;
     uint32_t beat;
