@@ -101,6 +101,26 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   return d;
 }
 
+// Cycles a load or store adds beyond its issue cycle (misaligned split, memory latency), and the
+// counts of loads, stores and external accesses; a load's rd feeds the next load-use check.
+[[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
+  const isa::Hart& h = hart_;
+  uint32_t extra = 0;
+  if (is_load) {
+    ++stats_.loads;
+    load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
+  } else {
+    ++stats_.stores;
+  }
+  if (((h.mem_addr & 3) + h.mem_size) > 4) [[unlikely]] {
+    extra += timing_.misaligned_penalty;
+    stats_.misaligned += timing_.misaligned_penalty;
+  }
+  uint32_t mem = view_.take_stall_cycles();
+  if (mem != 0) count_external(is_load, mem);
+  return extra + mem;
+}
+
 // Cost of everything but the issue cycle and the load-use stall, for instructions that are not
 // kSimple. Runs after the semantics, so it sees the branch outcome, npc and the data address.
 uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor) {
@@ -115,19 +135,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
         take_refund(d);
         return 0;
       }
-      if (is_load) {
-        ++stats_.loads;
-        load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
-      } else {
-        ++stats_.stores;
-      }
-      if (((h.mem_addr & 3) + h.mem_size) > 4) {
-        extra += t.misaligned_penalty;
-        stats_.misaligned += t.misaligned_penalty;
-      }
-      uint32_t mem = view_.take_stall_cycles();
-      if (mem != 0) count_external(is_load, mem);
-      extra += mem;
+      extra += data_access_cost(d, is_load);
       break;
     }
     case TimingClass::kBranch:
@@ -276,14 +284,8 @@ template <bool kTrace>
       stats_.elw += cost;
       return cost;
     }
-    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad) && h.mem_size == 4 &&
-        (h.mem_addr & 3) == 0) {
-      // The common case of the load path, kept inline: an aligned word load.
-      ++stats_.loads;
-      load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
-      uint32_t mem = view_.take_stall_cycles();
-      if (mem != 0) count_external(true, mem);
-      cost += mem;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
+      cost += data_access_cost(d, true);  // the common case, kept inline (no refund: loads)
     } else {
       cost += dynamic_cost(d, pc, divisor);
     }

@@ -137,6 +137,7 @@ class Core {
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
   void hwloop_step(uint32_t pc);
   void count_external(bool is_load, uint32_t cycles);
+  uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   void take_refund(const isa::DecodedInsn& d);
   [[noreturn]] void fault(const std::string& what) const;
 
