@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs, with apt, only what gap8sim needs and this Debian 12 machine does not have yet:
 # the host compiler and build tools, the libraries (Boost, fmt, spdlog, GoogleTest, libelf) and the
-# GAP8 cross toolchain (gcc-riscv64-unknown-elf with picolibc). Safe to run again: it installs
+# GAP8 cross toolchain (gcc-riscv64-unknown-elf with picolibc), and the tools the tests drive:
+# gdb-multiarch (GDB server), gtkwave's vcd2fst (VCD export), chromium (HTML waveform page). Safe to run again: it installs
 # nothing when everything is there.
 set -euo pipefail
 
@@ -13,6 +14,7 @@ packages=(
   libelf-dev
   gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf
   python3-onnx python3-numpy
+  gdb-multiarch gtkwave chromium
 )
 
 missing=()
