@@ -46,6 +46,7 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
       if (current_ != nullptr) current_->request_stop();
     });
     raw.push_back(cores_.back().get());
+    core_ptrs_[c] = cores_.back().get();
     views_.push_back(std::move(v));
   }
   eu_.attach(raw);
@@ -135,20 +136,21 @@ std::string Cluster::describe(unsigned i) const {
   return s;
 }
 
-void Cluster::check_halted(const sim::Core& core) const {
-  if (core.state() == sim::CoreState::kHalted) [[unlikely]]
-    throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
-                                 core.hart().pc, core.name()));
+[[gnu::noinline]] void Cluster::halted(const sim::Core& core) const {
+  throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
+                               core.hart().pc, core.name()));
 }
 
 // Runs core c alone (see run_until) and records whether it stopped in front of a data access.
 void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
-  sim::Core& core = *cores_[c];
+  sim::Core& core = *core_ptrs_[c];
   current_ = &core;
   core.run(until, true, access_limit);
   current_ = nullptr;
-  check_halted(core);
-  if (core.stopped_at_access() && core.state() == sim::CoreState::kRunning)
+  const sim::CoreState st = core.state();
+  if (st == sim::CoreState::kHalted) [[unlikely]]
+    halted(core);
+  if (core.stopped_at_access() && st == sim::CoreState::kRunning)
     at_access_ |= 1u << c;
   else
     at_access_ &= ~(1u << c);
@@ -159,40 +161,36 @@ uint64_t Cluster::run_until(uint64_t until) {
   const unsigned n = cores();
   while (!stop_) {
     // 1. Every running core that is not already stopped in front of a data access runs alone up to
-    //    its next one: what it executes before that touches only its own registers.
-    uint32_t running = 0;
-    uint64_t t[ClusterCtrl::kCores];
+    //    its next one: what it executes before that touches only its own registers. 2. Meanwhile,
+    //    the earliest access (`first`, by the cores in `tied`) and the next one after it (`second`).
+    //    A core woken by a run here joins in the next round, as it would a cycle later.
+    uint64_t first = UINT64_MAX, second = UINT64_MAX;
+    uint32_t tied = 0;
+    bool any = false;
     for (unsigned c = 0; c < n; ++c) {
-      sim::Core& core = *cores_[c];
+      sim::Core& core = *core_ptrs_[c];
       if (core.state() != sim::CoreState::kRunning) continue;
       if (core.cycle() < now_) core.sleep_until(now_);  // woken for a cycle already under way
       if (!(at_access_ & (1u << c)) && core.cycle() < until) {
         run_alone(c, until, 0);
         if (stop_) return now_;
+        if (core.state() != sim::CoreState::kRunning) continue;
       }
-      if (core.state() == sim::CoreState::kRunning) {
-        running |= 1u << c;
-        t[c] = core.cycle();
+      any = true;
+      const uint64_t tc = core.cycle();
+      if (tc < first) {
+        second = first;
+        first = tc;
+        tied = 1u << c;
+      } else if (tc == first) {
+        tied |= 1u << c;
+      } else if (tc < second) {
+        second = tc;
       }
     }
     // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`.
     const uint64_t dma_at = dma_.busy() ? dma_.next_cycle(now_) : UINT64_MAX;
-    if (running == 0 && dma_at == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
-    // 2. The earliest access, and the next one after it.
-    uint64_t first = UINT64_MAX, second = UINT64_MAX;
-    uint32_t tied = 0;
-    for (uint32_t r = running; r != 0; r &= r - 1) {
-      unsigned c = static_cast<unsigned>(std::countr_zero(r));
-      if (t[c] < first) {
-        second = first;
-        first = t[c];
-        tied = 1u << c;
-      } else if (t[c] == first) {
-        tied |= 1u << c;
-      } else if (t[c] < second) {
-        second = t[c];
-      }
-    }
+    if (!any && dma_at == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
     if (std::min(first, dma_at) >= until) {
       now_ = until;
       break;
@@ -220,7 +218,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     uint32_t requested = 0;
     for (uint32_t r = tied; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));
-      uint32_t addr = cores_[c]->pending_access_addr();
+      uint32_t addr = core_ptrs_[c]->pending_access_addr();
       if (addr - kTcdmBase < kTcdmSize || addr - kTcdmAlias < kTcdmSize) {
         xbar_.post(c, TcdmInterconnect::bank_of(addr));
         requested |= 1u << c;
@@ -233,7 +231,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     if (dma_at == first) dma_.commit(now_, dma_posted, losers >> n);
     for (uint32_t r = tied; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));
-      sim::Core& core = *cores_[c];
+      sim::Core& core = *core_ptrs_[c];
       if (losers & (1u << c)) {
         core.stall(1, &sim::CoreStats::tcdm_conflict);
       } else {

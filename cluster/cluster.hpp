@@ -118,7 +118,7 @@ class Cluster {
  private:
   uint64_t external_now() const;
   void run_alone(unsigned c, uint64_t until, uint64_t access_limit);
-  void check_halted(const sim::Core& core) const;
+  [[noreturn]] void halted(const sim::Core& core) const;
   void start_core(unsigned c, uint32_t pc);
 
   ClusterConfig config_;
@@ -127,6 +127,7 @@ class Cluster {
   memory::TestAndSet tas_{tcdm_};
   std::vector<std::unique_ptr<memory::AddressSpace>> views_;
   std::vector<std::unique_ptr<sim::Core>> cores_;
+  std::array<sim::Core*, ClusterCtrl::kCores> core_ptrs_{};  ///< cores_ without the indirection
   EventUnit eu_;
   ClusterCtrl ctrl_;
   memory::ICache icache_;

@@ -33,7 +33,7 @@ uint32_t TcdmInterconnect::arbitrate() {
         ++requesters_[static_cast<unsigned>(std::countr_zero(l))].conflicts;
       }
     }
-    next_priority_[b] = static_cast<uint8_t>((winner + 1) % nreq_);
+    next_priority_[b] = static_cast<uint8_t>(winner + 1 == nreq_ ? 0 : winner + 1);  // no division
     ++banks_[b].accesses;
     ++requesters_[winner].accesses;
   }

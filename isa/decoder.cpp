@@ -87,11 +87,13 @@ bool Decoder::decode(uint32_t word, DecodedInsn& d) const {
       if (row.tags & tag::kPostInc) d.writes |= reg_bit(d.rs1);
       if ((row.tags & (tag::kLoad | tag::kStore)) && d.addr_mode == AddrMode::kNone)
         d.addr_mode = (row.tags & tag::kPostInc) ? AddrMode::kRs1 : AddrMode::kRs1Imm;
+      d.touches = d.reads | d.writes;
       return true;
     }
   }
   d.exec = exec_illegal;
   d.def = kIllegalDef;
+  d.touches = 0;
   return false;
 }
 

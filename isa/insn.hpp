@@ -119,6 +119,7 @@ struct DecodedInsn {
   AddrMode addr_mode = AddrMode::kNone;
   uint16_t def = 0;       ///< index of the InsnDef in the decoder's table
   uint32_t tags = 0;      ///< copy of the row's tags
+  uint32_t touches = 0;   ///< reads | writes: the registers a load-use or mul hazard can hit
 };
 
 /// A group of rows tried in order after the groups before it (base first, then extensions).

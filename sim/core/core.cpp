@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <cstring>
 
 #include "isa/bits.hpp"
 #include "isa/formats.hpp"
@@ -51,7 +52,7 @@ void Core::reset(uint32_t pc) {
   hart_.pc = pc;
   hart_.npc = pc;
   state_ = CoreState::kRunning;
-  load_rd_mask_ = mul_rd_mask_ = prev_writes_ = 0;
+  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = prev_writes_ = 0;
   redirect_unaligned_ = false;
 }
 
@@ -109,6 +110,8 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   if (is_load) {
     ++stats_.loads;
     load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
+    mul_rd_mask_ = 0;
+    hazard_mask_ = load_rd_mask_;
   } else {
     ++stats_.stores;
   }
@@ -163,6 +166,8 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
     }
     case TimingClass::kMul:
       mul_rd_mask_ = t.mul_result_latency > 1 ? (d.writes & isa::reg_bit(d.rd)) : 0;
+      load_rd_mask_ = 0;
+      hazard_mask_ = mul_rd_mask_;
       break;
     case TimingClass::kMulH:
       extra += t.mulh_cycles - 1;
@@ -228,14 +233,13 @@ void Core::hwloop_step(uint32_t pc) {
 }
 
 template <bool kTrace>
-[[gnu::always_inline]] inline uint32_t Core::step_inline() {
+[[gnu::always_inline]] inline uint32_t Core::step_inline(const isa::DecodedInsn& d) {
   isa::Hart& h = hart_;
   const TimingParams& t = timing_;
   const uint32_t pc = h.pc;
-  const isa::DecodedInsn& d = fetch_fast(pc);
   uint32_t cost = 1;
   if (icache_ != nullptr) {
-    uint32_t line = pc >> icache_->line_shift();
+    uint32_t line = pc >> icache_shift_;
     if (line != icache_line_) [[unlikely]] {
       icache_line_ = line;
       uint32_t s = icache_->fetch(pc, h.cycle);
@@ -243,9 +247,10 @@ template <bool kTrace>
       stats_.imiss += s;
     }
   }
-  if ((d.reads | d.writes) & (load_rd_mask_ | mul_rd_mask_)) [[unlikely]] {
-    uint32_t s = (d.reads | d.writes) & load_rd_mask_ ? t.load_use_stall : t.mul_result_latency - 1;
-    (((d.reads | d.writes) & load_rd_mask_) ? stats_.load_use : stats_.multicycle) += s;
+  if (d.touches & hazard_mask_) [[unlikely]] {
+    const bool load_use = (d.touches & load_rd_mask_) != 0;
+    uint32_t s = load_use ? t.load_use_stall : t.mul_result_latency - 1;
+    (load_use ? stats_.load_use : stats_.multicycle) += s;
     cost += s;
   }
   if (redirect_unaligned_) [[unlikely]] {
@@ -255,8 +260,7 @@ template <bool kTrace>
     }
     redirect_unaligned_ = false;
   }
-  load_rd_mask_ = 0;
-  mul_rd_mask_ = 0;
+  hazard_mask_ = 0;  // set again by this instruction if it is a load or a mul
   uint32_t divisor = 0;
   if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
     // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
@@ -264,8 +268,6 @@ template <bool kTrace>
     bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
     divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
   }
-  const uint32_t saved_rd = h.x[d.rd];    // restored if a device blocks the instruction,
-  const uint32_t saved_rs1 = h.x[d.rs1];  // with a post-increment's base, so the replay is exact
   h.npc = pc + d.len;
   d.exec(h, d);
   h.x[0] = 0;
@@ -273,9 +275,7 @@ template <bool kTrace>
     if (blocked_) [[unlikely]] {
       // An event-unit wait: undo the load, sleep, replay it when woken.
       blocked_ = false;
-      h.x[d.rs1] = saved_rs1;
-      h.x[d.rd] = saved_rd;
-      h.x[0] = 0;
+      std::memcpy(h.x, blocked_regs_, sizeof h.x);  // as they were when the device blocked: before any write of the insn
       h.npc = pc;
       state_ = CoreState::kSleeping;
       until_ = 0;
@@ -305,15 +305,15 @@ template <bool kTrace>
 template <bool kTrace, bool kStopAtMemory>
 void Core::loop() {
   while (hart_.cycle < until_) {
+    const isa::DecodedInsn& d = fetch_fast(hart_.pc);
     if constexpr (kStopAtMemory) {
-      const isa::DecodedInsn& d = fetch_fast(hart_.pc);
       if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
         at_access_ = true;
         access_addr_ = isa::effective_address(hart_, d);
         return;
       }
     }
-    step_inline<kTrace>();
+    step_inline<kTrace>(d);
   }
 }
 
@@ -352,7 +352,10 @@ bool Core::guarded(F&& body) {
 
 uint32_t Core::step() {
   uint32_t cycles = 1;
-  guarded([&] { cycles = tracer_ != nullptr ? step_inline<true>() : step_inline<false>(); });
+  guarded([&] {
+    const isa::DecodedInsn& d = fetch_fast(hart_.pc);
+    cycles = tracer_ != nullptr ? step_inline<true>(d) : step_inline<false>(d);
+  });
   return cycles;
 }
 
@@ -368,6 +371,10 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
   if (state_ != CoreState::kRunning) return hart_.cycle;
   until_ = until;
   access_limit_ = access_limit;
+  if (stop_at_memory && tracer_ == nullptr) [[likely]] {
+    // The cluster scheduler's call, once per data access: straight into its loop.
+    if (guarded([&] { loop<false, true>(); })) return hart_.cycle;
+  }
   for (;;) {
     bool done = guarded([&] {
       if (tracer_ != nullptr)

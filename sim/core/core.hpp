@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <string>
@@ -80,6 +81,7 @@ class Core {
   void set_icache(memory::ICache* c) {
     icache_ = c;
     icache_line_ = ~0u;
+    icache_shift_ = c != nullptr ? c->line_shift() : 0;
   }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
@@ -104,7 +106,12 @@ class Core {
 
   /// Called by a device during the current load (an event-unit wait that cannot complete): the
   /// load is undone, the core sleeps, and it replays the load when woken.
-  void block() { blocked_ = true; }
+  /// Every semantics routine reads memory before it writes a register, so the registers saved here
+  /// are those before the instruction: restoring them makes the replay exact (post-increment too).
+  void block() {
+    blocked_ = true;
+    std::memcpy(blocked_regs_, hart_.x, sizeof blocked_regs_);
+  }
   /// Wakes a sleeping core so that it issues again at `cycle` (its clock jumps there; the gap is
   /// sleep). A core already running is not affected.
   void wake(uint64_t cycle);
@@ -128,7 +135,7 @@ class Core {
   template <bool kTrace, bool kStopAtMemory>
   void loop();
   template <bool kTrace>
-  uint32_t step_inline();
+  uint32_t step_inline(const isa::DecodedInsn& d);
   void handle_illegal_csr(const isa::IllegalCsr& e);
   template <typename F>
   bool guarded(F&& body);
@@ -151,6 +158,7 @@ class Core {
   CoreState state_ = CoreState::kOff;
   RetireObserver* tracer_ = nullptr;
   memory::ICache* icache_ = nullptr;
+  unsigned icache_shift_ = 0;   ///< icache_->line_shift(), kept here (one load less per fetch)
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
   uint64_t until_ = 0;
   uint64_t access_limit_ = 0;
@@ -168,9 +176,11 @@ class Core {
   // Pipeline state carried between instructions.
   uint32_t load_rd_mask_ = 0;   ///< rd of a load in the previous instruction
   uint32_t mul_rd_mask_ = 0;    ///< rd of a mul in the previous instruction
+  uint32_t hazard_mask_ = 0;    ///< load_rd_mask_ | mul_rd_mask_ of the previous instruction, else 0
   uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
   bool redirect_unaligned_ = false;  ///< previous instruction jumped to a 2-byte aligned target
   bool blocked_ = false;             ///< set by block() during the current instruction
+  uint32_t blocked_regs_[32] = {};  ///< the registers when block() was called
   bool refund_ = false;              ///< set by refund_store() during the current store
 };
 
