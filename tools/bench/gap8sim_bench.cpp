@@ -1,6 +1,11 @@
 // gap8sim-bench: simulation speed, measured with care (a benchmark, never a test).
 //
 //   gap8sim-bench [--runs N] [--warmup N] program.elf [more.elf ...]
+//   gap8sim-bench [--runs N] [--warmup N] --suite BUILD_DIR
+//
+// --suite runs the standard set from a build tree (README "Performance"): the FC on a compute
+// kernel (fc_compute), 8 contending cluster cores (cl_compute), 8 cores with cluster-DMA traffic
+// (cl_dma) and one whole PULP-Dronet frame (dronet).
 //
 // For each program: warm-up runs, then N timed runs of load + simulate (start-up included, since a
 // user pays it), reporting the median and the spread of simulated MIPS (instructions per wall
@@ -19,6 +24,14 @@
 #include "sim/soc/gap8_soc.hpp"
 
 namespace {
+
+/// The 1-minute load average: a benchmark on a busy machine says so.
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string first;
+  f >> first;
+  return first.empty() ? "?" : first;
+}
 
 std::string host_cpu() {
   std::ifstream f("/proc/cpuinfo");
@@ -53,18 +66,24 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc) runs = std::atoi(argv[++i]);
+    else if (a == "--suite" && i + 1 < argc) {
+      std::string dir = argv[++i];
+      for (const char* p : {"workloads/bench/fc_compute.elf", "workloads/bench/cl_compute.elf",
+                            "workloads/bench/cl_dma.elf", "workloads/dronet/dronet.elf"})
+        elfs.push_back(dir + "/" + p);
+    }
     else if (a == "--warmup" && i + 1 < argc) warmup = std::atoi(argv[++i]);
     else if (a == "--help" || a == "-h") {
-      fmt::print("usage: gap8sim-bench [--runs N] [--warmup N] program.elf...\n");
+      fmt::print("usage: gap8sim-bench [--runs N] [--warmup N] (program.elf... | --suite BUILD_DIR)\n");
       return 0;
     } else elfs.push_back(a);
   }
   if (elfs.empty() || runs < 1 || warmup < 0) {
-    fmt::print(stderr, "usage: gap8sim-bench [--runs N] [--warmup N] program.elf...\n");
+    fmt::print(stderr, "usage: gap8sim-bench [--runs N] [--warmup N] (program.elf... | --suite BUILD_DIR)\n");
     return 64;
   }
-  fmt::print("host: {} ({} runs after {} warm-up, median; start-up included)\n", host_cpu(), runs,
-             warmup);
+  fmt::print("host: {}, load average {} ({} runs after {} warm-up, median; start-up included)\n",
+             host_cpu(), load_average(), runs, warmup);
   fmt::print("{:<28} {:>14} {:>14} {:>10} {:>10} {:>10} {:>14}\n", "program", "instructions",
              "FC cycles", "median s", "MIPS", "min-max", "Mcycles/s");
   try {

@@ -8,3 +8,5 @@ else()
 endif()
 # The 8-core benchmark kernel (tools/bench: gap8sim-bench).
 gap8_program(cl_compute cl_compute.c)
+# 8 cores computing while the cluster DMA streams tiles in and results out (gap8sim-bench).
+gap8_program(cl_dma cl_dma.c)

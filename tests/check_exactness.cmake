@@ -1,0 +1,31 @@
+# The exactness check (issue "Speed", item 4): runs a program with --summary and compares everything
+# it prints (the program's output, cycles, instructions, every core's stall split, the profile) but
+# the host time with a recording in traces/exactness/. Any difference fails: a speed change must not
+# change a simulated result. Re-recording is a deliberate step: tools/update_exactness.sh.
+#   cmake -DSIM=gap8sim -DELF=prog.elf -DRECORDING=traces/exactness/x.txt [-DARGS=a|b] -P check_exactness.cmake
+string(REPLACE "|" ";" ARGS "${ARGS}")
+execute_process(
+  COMMAND ${SIM} --summary ${ARGS} ${ELF}
+  OUTPUT_VARIABLE out
+  ERROR_VARIABLE err
+  RESULT_VARIABLE rc
+  TIMEOUT 300)
+# Host time is the one line that may differ between two runs.
+string(REGEX REPLACE "host time[^\n]*\n" "" out "${out}")
+set(out "exit ${rc}\n${out}")
+if("$ENV{GAP8SIM_UPDATE_EXACTNESS}" STREQUAL "1")
+  file(WRITE "${RECORDING}" "${out}")
+  message(STATUS "recorded ${RECORDING}")
+  return()
+endif()
+if(NOT EXISTS "${RECORDING}")
+  message(FATAL_ERROR "no recording ${RECORDING} (make one with tools/update_exactness.sh)")
+endif()
+file(READ "${RECORDING}" want)
+if(NOT out STREQUAL want)
+  file(WRITE "${RECORDING}.got" "${out}")
+  execute_process(COMMAND diff -u "${RECORDING}" "${RECORDING}.got" OUTPUT_VARIABLE d)
+  file(REMOVE "${RECORDING}.got")
+  message(FATAL_ERROR "simulated results differ from the recording ${RECORDING}:\n${d}\nstderr:\n${err}\n"
+                      "If the change is intended, re-record with tools/update_exactness.sh and say why in the commit.")
+endif()
