@@ -64,6 +64,11 @@ add_library(libgap8sim STATIC
   sim/core/perf_counters.cpp
   sim/core/timing.cpp
   sim/elf_loader.cpp
+  sim/power/operating_point.cpp
+  sim/power/power_meter.cpp
+  sim/power/power_model.cpp
+  sim/power/power_params.cpp
+  sim/power/power_report.cpp
   sim/profile/budget.cpp
   sim/profile/json.cpp
   sim/profile/profiler.cpp
@@ -83,13 +88,20 @@ target_include_directories(libgap8sim PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gap8sim>)
 target_link_libraries(libgap8sim PUBLIC fmt::fmt PRIVATE PkgConfig::LIBELF $<BUILD_INTERFACE:gap8sim_warnings>)
 
-add_executable(gap8sim tools/gap8sim/main.cpp)
+add_executable(gap8sim tools/gap8sim/main.cpp tools/gap8sim/power_options.cpp)
 target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_options gap8sim_warnings)
+
+# The power model's parameters (sim/power/): found beside the gap8sim binary in the build tree, in
+# share/gap8sim when installed, and in the source tree as the last resort.
+configure_file(sim/power/gap8_power.json ${CMAKE_CURRENT_BINARY_DIR}/gap8_power.json COPYONLY)
+set_source_files_properties(sim/power/power_params.cpp PROPERTIES COMPILE_DEFINITIONS
+  GAP8SIM_POWER_SOURCE_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/sim/power/gap8_power.json")
+install(FILES sim/power/gap8_power.json DESTINATION ${CMAKE_INSTALL_DATADIR}/gap8sim)
 
 # Installation: the library, its headers and a CMake package (find_package(gap8sim)).
 install(TARGETS libgap8sim EXPORT gap8simTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gap8sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir isa memory sim sim/core sim/profile sim/soc cluster dma)
+foreach(dir isa memory sim sim/core sim/power sim/profile sim/soc cluster dma)
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/${dir})
 endforeach()

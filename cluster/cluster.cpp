@@ -100,6 +100,7 @@ void Cluster::start_core(unsigned c, uint32_t pc) {
   core.reset(pc);
   at_access_ &= ~(1u << c);
   core.sleep_until(external_now());  // the core was off until now; counted as sleep (clock-gated)
+  powered_since_ = std::min(powered_since_, external_now());
   if (on_activity_) on_activity_();
 }
 

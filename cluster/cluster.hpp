@@ -94,6 +94,8 @@ class Cluster {
 
   /// Current cluster cycle.
   uint64_t now() const { return now_; }
+  /// The cluster cycle at which the first core was started (the cluster powered on), or UINT64_MAX.
+  uint64_t powered_since() const { return powered_since_; }
   /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.
   uint64_t run_until(uint64_t until);
   void stop() { stop_ = true; }
@@ -138,6 +140,7 @@ class Cluster {
   std::function<void()> fc_dma_block_;
   std::function<void(uint64_t)> fc_dma_wake_;
   uint64_t now_ = 0;
+  uint64_t powered_since_ = UINT64_MAX;
   bool stop_ = false;
   uint32_t at_access_ = 0;  ///< cores stopped in front of their next data access
   sim::Core* current_ = nullptr;  ///< the core running alone, if any

@@ -223,6 +223,7 @@ void Mchan::move_beat(Transfer& t, uint32_t beat) {
     }
     p += n;
   }
+  stats_.bytes_moved += hi > lo ? hi - lo : 0;
   ++stats_.beats;
 }
 

@@ -125,6 +125,7 @@ class Mchan {
 
   struct Stats {
     uint64_t transfers = 0, bytes = 0, beats = 0, beat_conflicts = 0;
+    uint64_t bytes_moved = 0;  ///< bytes whose beat has reached the TCDM side (bytes: when queued)
   };
   const Stats& stats() const { return stats_; }
   uint32_t status() const { return busy_counters_; }

@@ -207,6 +207,31 @@ uint64_t Udma::next_event_ps() const {
   return n;
 }
 
+void Udma::account(unsigned p, const Transfer& t, uint64_t bytes, uint64_t busy_ps, Stats& s) {
+  if (p == kHyper && t.ext >= kFlashBase) {
+    s.hyperflash_bytes += bytes;
+    s.hyperflash_busy_ps += busy_ps;
+  } else if (p == kHyper) {
+    s.hyperram_bytes += bytes;
+    s.hyperram_busy_ps += busy_ps;
+  } else {
+    s.other_bytes += bytes;
+  }
+}
+
+Udma::Stats Udma::activity(uint64_t now_ps) const {
+  Stats s = stats_;
+  for (unsigned p = 0; p < kPeriphs; ++p)
+    for (const Channel& c : periph_[p].ch) {
+      if (!c.active || c.active->end_ps == UINT64_MAX || now_ps <= c.active->start_ps) continue;
+      const Transfer& t = *c.active;
+      uint64_t busy = std::min(now_ps, t.end_ps) - t.start_ps, len = t.end_ps - t.start_ps;
+      uint64_t bytes = len == 0 ? t.size : static_cast<uint64_t>(static_cast<double>(t.size) * busy / len);
+      account(p, t, bytes, busy, s);
+    }
+  return s;
+}
+
 void Udma::complete(unsigned p, unsigned rx_tx) {
   Channel& c = periph_[p].ch[rx_tx];
   Transfer t = *c.active;
@@ -226,6 +251,7 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
   }
   ++stats_.transfers;
   stats_.bytes += t.size;
+  account(p, t, t.size, t.end_ps - t.start_ps, stats_);
   c.active.reset();
   if (c.shadow) {
     c.active = c.shadow;

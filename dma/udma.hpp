@@ -98,8 +98,14 @@ class Udma final : public memory::Device {
 
   struct Stats {
     uint64_t transfers = 0, bytes = 0;
+    /// Completed transfers' bytes and bus time by far end (the power model, sim/power/).
+    uint64_t hyperram_bytes = 0, hyperram_busy_ps = 0, hyperflash_bytes = 0, hyperflash_busy_ps = 0;
+    uint64_t other_bytes = 0;  ///< UART and L2 copy
   };
   const Stats& stats() const { return stats_; }
+  /// The stats as of time now_ps: completed transfers plus the running ones pro rata of their
+  /// elapsed bus time (a waveform sampled at now_ps sees a long transfer spread over its duration).
+  Stats activity(uint64_t now_ps) const;
 
  private:
   struct Transfer {
@@ -122,6 +128,7 @@ class Udma final : public memory::Device {
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
   uint64_t duration_ps(unsigned p, const Transfer& t) const;
   void complete(unsigned p, unsigned rx_tx);
+  static void account(unsigned p, const Transfer& t, uint64_t bytes, uint64_t busy_ps, Stats& s);
   uint8_t* ext_memory(unsigned p, unsigned rx_tx, const Transfer& t);
   [[noreturn]] void fault(unsigned p, unsigned rx_tx, const Transfer& t, uint64_t now, const std::string& why) const;
   [[noreturn]] void unmodelled(uint32_t offset, unsigned size, bool write) const;

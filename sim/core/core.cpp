@@ -295,6 +295,7 @@ template <bool kTrace>
     hwloop_step(pc);
   ++stats_.instructions;
   stats_.compressed += d.len == 2;
+  stats_.mac_insns += (d.tags & isa::tag::kMac) != 0;
   ++h.instret;
   h.cycle += cost;
   if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);

@@ -43,6 +43,7 @@ struct CoreStats {
   uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0;
   uint64_t jumps = 0;              ///< jal/jalr (and mret)
   uint64_t compressed = 0;         ///< RVC instructions
+  uint64_t mac_insns = 0;          ///< multiply-accumulate / dot-product instructions (tag kMac; power model)
   uint64_t ext_loads = 0, ext_stores = 0;  ///< accesses to memories slower than one cycle
   uint64_t ext_load_cycles = 0, ext_store_cycles = 0;  ///< their extra cycles
 

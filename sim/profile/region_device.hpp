@@ -40,6 +40,7 @@ class RegionDevice final : public memory::Device {
   /// The cores and their views, indexed by Initiator::core_index.
   void attach(int core_index, sim::Core* core, memory::AddressSpace* view);
   void set_listener(RegionListener* l) { listener_ = l; }
+  RegionListener* listener() const { return listener_; }
 
   const char* name() const override { return "profile regions"; }
   uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;

@@ -49,7 +49,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_view_.map_device(kFcIcacheCtrl, kFcIcacheCtrlSize, fc_icache_ctrl_, lat.fc_eu, "FC icache control");
   fc_view_.map_device(kFcIcacheCtrlAlias, kFcIcacheCtrlSize, fc_icache_ctrl_, lat.fc_eu,
                       "FC icache control (alias)");
-  fc_view_.map_ram(kL2Base, kL2Size, l2_, 0, lat.fc_l2, "L2");
+  fc_view_.map_ram(kL2Base, kL2Size, l2_, 0, lat.fc_l2, "L2", l2_counts_fc_.data());
   fc_view_.map_ram(kRomBase, kRomSize, rom_, 0, lat.fc_rom, "ROM");
   fc_view_.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.fc_periph, "APB SoC control");
   fc_view_.map_device(kStdoutBase, kStdoutSize, stdout_, lat.fc_periph, "stdout");
@@ -63,7 +63,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
     memory::AddressSpace& v = cluster_->view(c);
     v.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, lat.cl_soc, "FC TCDM");
     v.map_device(kFcEuGlobal, kFcEuGlobalSize, fc_eu_.global_view(), lat.cl_soc, "FC event unit");
-    v.map_ram(kL2Base, kL2Size, l2_, 0, lat.cl_l2, "L2");
+    v.map_ram(kL2Base, kL2Size, l2_, 0, lat.cl_l2, "L2", l2_counts_cl_.data());
     v.map_ram(kRomBase, kRomSize, rom_, 0, lat.cl_soc, "ROM");
     v.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.cl_soc, "APB SoC control");
     v.map_device(kStdoutBase, kStdoutSize, stdout_, lat.cl_soc, "stdout");
@@ -136,6 +136,18 @@ void Gap8Soc::set_tracer(sim::Tracer* t) {
   cluster_->set_tracer(t);
 }
 
+uint64_t Gap8Soc::l2_accesses_fc() const {
+  uint64_t n = 0;
+  for (uint64_t c : l2_counts_fc_) n += c;
+  return n;
+}
+
+uint64_t Gap8Soc::l2_accesses_cluster() const {
+  uint64_t n = 0;
+  for (uint64_t c : l2_counts_cl_) n += c;
+  return n;
+}
+
 void Gap8Soc::on_exit(uint32_t status) {
   exited_ = true;
   exit_status_ = status;
@@ -171,6 +183,10 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     if (!fc_active && !cl_active && t_ev == UINT64_MAX) deadlock();
     uint64_t t_fc = fc_active ? fc_ps() : UINT64_MAX;
     uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_next * cl_period_ps_) : UINT64_MAX;
+    if (sampler_) {
+      for (uint64_t t = std::min({t_fc, t_cl, t_ev, limit_ps}); next_sample_ps_ <= t; next_sample_ps_ += sample_period_ps_)
+        sampler_(next_sample_ps_);
+    }
     if (std::min({t_fc, t_cl, t_ev}) >= limit_ps) {
       limit = true;
       break;
@@ -182,10 +198,12 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     if (fc_active && (!cl_active || t_fc <= t_cl)) {
       uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
       target = std::min(target, t_ev);
+      if (sampler_) target = std::min(target, next_sample_ps_);
       fc.run(ceil_div(target, fc_period_ps_));
     } else {
       uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
       target = std::min(target, t_ev);
+      if (sampler_) target = std::min(target, next_sample_ps_);
       cl.run_until(ceil_div(target, cl_period_ps_));
     }
   }

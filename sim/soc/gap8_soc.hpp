@@ -12,7 +12,9 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,8 +87,21 @@ class Gap8Soc {
   /// The profiler's region markers (sim/profile/region_device.hpp); a profiler listens here.
   profile::RegionDevice& region_device() { return region_dev_; }
   dma::Udma& udma() { return udma_; }
+  const memory::ICacheStats& fc_icache_stats() const { return fc_icache_.stats(); }
 
   void set_tracer(sim::Tracer* t);
+
+  /// Data accesses to L2 by the FC and by the cluster cores (DMA traffic is in the engines' stats).
+  uint64_t l2_accesses_fc() const;
+  uint64_t l2_accesses_cluster() const;
+  /// Calls f(t) each time every running clock domain has reached t = k * period_ps (k = 1, 2, ...),
+  /// for the power waveform (sim/power/). While a sampler is set, run chunks also end at those
+  /// times, so each domain's counters are read within one instruction of t. 0 / empty: none.
+  void set_sampler(uint64_t period_ps, std::function<void(uint64_t)> f) {
+    sample_period_ps_ = period_ps;
+    next_sample_ps_ = period_ps;
+    sampler_ = std::move(f);
+  }
 
  private:
   void on_exit(uint32_t status);
@@ -117,6 +132,9 @@ class Gap8Soc {
   sim::LoadedProgram program_;
   bool exited_ = false;
   uint32_t exit_status_ = 0;
+  std::array<uint64_t, 16> l2_counts_fc_{}, l2_counts_cl_{};  ///< per-window access counters of L2
+  uint64_t sample_period_ps_ = 0, next_sample_ps_ = 0;
+  std::function<void(uint64_t)> sampler_;
 };
 
 }  // namespace gap8::soc

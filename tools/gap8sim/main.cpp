@@ -18,6 +18,7 @@
 #include "sim/profile/report.hpp"
 #include "sim/soc/gap8_soc.hpp"
 #include "sim/trace.hpp"
+#include "tools/gap8sim/power_options.hpp"
 #include "sim/version.hpp"
 
 namespace po = boost::program_options;
@@ -92,6 +93,7 @@ int run(int argc, char** argv) {
   std::vector<std::string> timing_overrides;
   uint64_t max_cycles = kDefaultMaxCycles;
   double fc_mhz = 50.0, cl_mhz = 100.0;
+  tools::PowerOptions power;  // --op, --vdd, --power and the waveforms (README: Power)
   // clang-format off
   opts.add_options()
       ("help,h", "print this help and exit")
@@ -124,6 +126,7 @@ int run(int argc, char** argv) {
        "diagnostics: trace, debug, info, warn, error, off")
       ("program", po::value<std::string>(), "the GAP8 ELF program to run");
   // clang-format on
+  power.add_options(opts);
   po::positional_options_description pos;
   pos.add("program", 1);
   po::variables_map vm;
@@ -183,6 +186,7 @@ int run(int argc, char** argv) {
   }
   cfg.fc_mhz = fc_mhz;
   cfg.cl_mhz = cl_mhz;
+  if (int rc = power.configure(vm, cfg); rc >= 0) return rc;
   cfg.illegal_traps = vm.count("trap-illegal") != 0;
   if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
   if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
@@ -250,20 +254,24 @@ int run(int argc, char** argv) {
     for (unsigned c = 0; c < soc.cluster().cores(); ++c) soc.cluster().core(c).set_observer(observer);
   }
 
+  power.attach(soc);
   auto t0 = std::chrono::steady_clock::now();
   soc::RunResult r = soc.run(max_cycles);
   double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (vm.count("summary")) print_summary(soc, r, host_s);
   int status = static_cast<int>(r.exit_status & 0xFF);
+  if (int rc = power.finish(prog.path); rc >= 0) return rc;
   if (profiler) {
     profiler->finish();
     for (const std::string& w : profiler->warnings()) spdlog::warn("{}", w);
     if (vm.count("summary") || vm.count("profile") || vm.count("profile-functions"))
       fmt::print("{}", profile::report_table(*profiler, r, top_functions));
     std::fflush(stdout);
-    if (!report_json_path.empty() &&
-        !write_file(report_json_path, profile::report_json(*profiler, soc, r).dump() + "\n", "JSON report"))
-      return static_cast<int>(ExitCode::kUsage);
+    if (!report_json_path.empty()) {
+      profile::Json report = profile::report_json(*profiler, soc, r);
+      power.add_to_report(report);
+      if (!write_file(report_json_path, report.dump() + "\n", "JSON report")) return static_cast<int>(ExitCode::kUsage);
+    }
     if (!report_csv_path.empty() && !write_file(report_csv_path, profile::report_csv(*profiler, r), "CSV report"))
       return static_cast<int>(ExitCode::kUsage);
     if (!timeline_path.empty() &&

@@ -1,0 +1,84 @@
+#include "sim/power/power_meter.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/soc/gap8_soc.hpp"
+
+namespace gap8::power {
+
+PowerMeter::PowerMeter(soc::Gap8Soc& soc, PowerModel model, uint64_t bin_ps)
+    : soc_(soc),
+      model_(std::move(model)),
+      bin_ps_(bin_ps),
+      fc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc.config().fc_mhz))),
+      cl_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc.config().cl_mhz))) {}
+
+void PowerMeter::attach() {
+  start_ = last_ = end_ = Activity::read(soc_, 0);
+  if (bin_ps_ != 0) soc_.set_sampler(bin_ps_, [this](uint64_t t) { sample(t); });
+  next_ = soc_.region_device().listener();
+  soc_.region_device().set_listener(this);
+}
+
+void PowerMeter::sample(uint64_t t_ps) {
+  Activity a = Activity::read(soc_, t_ps);
+  Energy e = model_.energy(a - last_);
+  bins_.push_back({last_.t_ps, t_ps, e.domain});
+  last_ = a;
+}
+
+uint64_t PowerMeter::end_time_ps() {
+  return std::max(soc_.fc().cycle() * fc_period_ps_, soc_.cluster().now() * cl_period_ps_);
+}
+
+void PowerMeter::finish() {
+  uint64_t t = end_time_ps();
+  if (bin_ps_ != 0 && t > last_.t_ps) sample(t);
+  end_ = Activity::read(soc_, std::max(t, last_.t_ps));
+  for (auto& [core, stack] : stacks_)
+    for (const Open& o : stack)
+      warnings_.push_back(fmt::format("power: region '{}' was never ended; its energy is not counted", o.name));
+  soc_.set_sampler(0, {});
+}
+
+uint64_t PowerMeter::core_time_ps(int core_index) {
+  if (core_index <= 0) return soc_.fc().cycle() * fc_period_ps_;
+  return soc_.cluster().core(static_cast<unsigned>(core_index - 1)).cycle() * cl_period_ps_;
+}
+
+void PowerMeter::region_begin(int core_index, const std::string& name, uint64_t macs) {
+  std::vector<Open>& stack = stacks_[core_index];
+  auto key = std::make_pair(core_index, name);
+  auto it = region_index_.find(key);
+  if (it == region_index_.end()) {
+    it = region_index_.emplace(key, regions_.size()).first;
+    Region r;
+    r.name = name;
+    r.core = core_index;
+    r.depth = static_cast<unsigned>(stack.size());
+    regions_.push_back(r);
+  }
+  uint64_t t = core_time_ps(core_index);
+  stack.push_back({name, it->second, t, Activity::read(soc_, t)});
+  if (next_ != nullptr) next_->region_begin(core_index, name, macs);
+}
+
+void PowerMeter::region_end(int core_index, const std::string& name) {
+  std::vector<Open>& stack = stacks_[core_index];
+  if (!stack.empty() && stack.back().name == name) {
+    const Open& o = stack.back();
+    uint64_t t = core_time_ps(core_index);
+    Region& r = regions_[o.region];
+    ++r.calls;
+    r.ps += t - o.t0_ps;
+    r.energy += model_.energy(Activity::read(soc_, t) - o.at);
+    intervals_.push_back({name, core_index, static_cast<unsigned>(stack.size() - 1), o.t0_ps, t});
+    stack.pop_back();
+  }
+  if (next_ != nullptr) next_->region_end(core_index, name);
+}
+
+}  // namespace gap8::power

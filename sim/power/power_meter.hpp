@@ -1,0 +1,100 @@
+// The power meter of one run: reads the model's counters at the start, at every waveform bin
+// boundary (Gap8Soc::set_sampler) and at every region marker, and turns the differences into
+// energy with the PowerModel.
+//
+// Resolution, honestly: a bin's counters are read when every running clock domain has reached the
+// bin's end; each domain stops within one instruction (a few cycles) of it. A region's counters are
+// read at the marking core's time; the other clock domain is then within one sync quantum (1 us) of
+// it, as for the profiler's regions. Energy is exact in total: bins and the run's total are
+// differences of the same counters.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/power/power_model.hpp"
+#include "sim/profile/region_device.hpp"
+
+namespace gap8::soc {
+class Gap8Soc;
+}
+
+namespace gap8::power {
+
+class PowerMeter final : public profile::RegionListener {
+ public:
+  /// bin_ps: waveform bin width, 0 for none.
+  PowerMeter(soc::Gap8Soc& soc, PowerModel model, uint64_t bin_ps);
+  PowerMeter(const PowerMeter&) = delete;
+  PowerMeter& operator=(const PowerMeter&) = delete;
+
+  /// Before the run: takes the start sample, installs the sampler, listens to the region markers
+  /// (forwarding them to the listener already there, the profiler).
+  void attach();
+  /// After the run: the last sample at the end of simulated time.
+  void finish();
+
+  const PowerModel& model() const { return model_; }
+  double seconds() const { return static_cast<double>(end_.t_ps - start_.t_ps) * 1e-12; }
+  Energy total() const { return model_.energy(end_ - start_); }
+  const Activity& activity_start() const { return start_; }
+  const Activity& activity_end() const { return end_; }
+  uint64_t bin_ps() const { return bin_ps_; }
+
+  struct Bin {
+    uint64_t t0_ps, t1_ps;
+    std::array<double, kDomains> joules;
+  };
+  const std::vector<Bin>& bins() const { return bins_; }
+
+  /// A region over all its executions (first-entry order).
+  struct Region {
+    std::string name;
+    int core = 0;
+    unsigned depth = 0;
+    uint64_t calls = 0;
+    uint64_t ps = 0;  ///< inclusive time summed over calls
+    Energy energy;
+  };
+  const std::vector<Region>& regions() const { return regions_; }
+  /// Every execution of a region, for the waveforms' markers.
+  struct Interval {
+    std::string name;
+    int core = 0;
+    unsigned depth = 0;
+    uint64_t t0_ps = 0, t1_ps = 0;
+  };
+  const std::vector<Interval>& intervals() const { return intervals_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  void region_begin(int core_index, const std::string& name, uint64_t macs) override;
+  void region_end(int core_index, const std::string& name) override;
+
+ private:
+  void sample(uint64_t t_ps);
+  uint64_t core_time_ps(int core_index);
+  uint64_t end_time_ps();
+
+  soc::Gap8Soc& soc_;
+  PowerModel model_;
+  uint64_t bin_ps_;
+  uint64_t fc_period_ps_, cl_period_ps_;
+  Activity start_, end_, last_;
+  std::vector<Bin> bins_;
+  struct Open {
+    std::string name;
+    size_t region;
+    uint64_t t0_ps;
+    Activity at;
+  };
+  std::map<int, std::vector<Open>> stacks_;
+  std::vector<Region> regions_;
+  std::map<std::pair<int, std::string>, size_t> region_index_;
+  std::vector<Interval> intervals_;
+  std::vector<std::string> warnings_;
+  profile::RegionListener* next_ = nullptr;
+};
+
+}  // namespace gap8::power
