@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "sim/soc/gap8_soc.hpp"
@@ -44,6 +45,28 @@ void PowerMeter::finish() {
   soc_.set_sampler(0, {});
 }
 
+PowerMeter::Window PowerMeter::window() const {
+  Window w;
+  w.name = window_name_;
+  int first_core = INT_MAX;
+  for (const Region& r : regions_)
+    if (r.depth == 0 && r.calls != 0) first_core = std::min(first_core, r.core);
+  if (window_name_ != "run") {
+    for (const Region& r : regions_)
+      if (window_name_ == "regions" ? (r.depth == 0 && r.core == first_core && r.calls != 0)
+                                    : (r.name == window_name_ && r.calls != 0)) {
+        w.found = true;
+        w.energy += r.energy;
+        w.seconds += static_cast<double>(r.ps) * 1e-12;
+      }
+  }
+  if (!w.found) {
+    w.energy = total();
+    w.seconds = seconds();
+  }
+  return w;
+}
+
 uint64_t PowerMeter::core_time_ps(int core_index) {
   if (core_index <= 0) return soc_.fc().cycle() * fc_period_ps_;
   return soc_.cluster().core(static_cast<unsigned>(core_index - 1)).cycle() * cl_period_ps_;
@@ -63,6 +86,7 @@ void PowerMeter::region_begin(int core_index, const std::string& name, uint64_t 
   }
   uint64_t t = core_time_ps(core_index);
   stack.push_back({name, it->second, t, Activity::read(soc_, t)});
+
   if (next_ != nullptr) next_->region_begin(core_index, name, macs);
 }
 

@@ -69,6 +69,19 @@ class PowerMeter final : public profile::RegionListener {
   const std::vector<Interval>& intervals() const { return intervals_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
+  /// The measurement window the headline figures cover, as a scope's trigger would: "run" (the
+  /// whole run), "regions" (the top-level regions of the first core that marks any: for
+  /// PULP-Dronet the 15 layers, without the checksums between them) or a region's name (the sum of
+  /// its executions). Set before the run.
+  void set_window(std::string w) { window_name_ = std::move(w); }
+  struct Window {
+    std::string name;
+    double seconds = 0;
+    Energy energy;
+    bool found = false;  ///< false: the program never marked it (the figures are the run's)
+  };
+  Window window() const;
+
   void region_begin(int core_index, const std::string& name, uint64_t macs) override;
   void region_end(int core_index, const std::string& name) override;
 
@@ -95,6 +108,8 @@ class PowerMeter final : public profile::RegionListener {
   std::vector<Interval> intervals_;
   std::vector<std::string> warnings_;
   profile::RegionListener* next_ = nullptr;
+  std::string window_name_ = "run";
+
 };
 
 }  // namespace gap8::power

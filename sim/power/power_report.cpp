@@ -91,14 +91,24 @@ std::string power_table(const PowerMeter& m, const PowerSummaryOptions& o) {
   const PowerModel& model = m.model();
   const OperatingPoint& op = model.op();
   const PowerParams& p = model.params();
-  Energy e = m.total();
-  double t = m.seconds();
+  const PowerMeter::Window win = m.window();
+  Energy e = win.energy;
+  double t = win.seconds;
   unsigned frames = std::max(1u, o.frames);
   std::string s = "--- power (activity model, parameters " + p.path + ") ---\n";
   s += fmt::format("operating point  {}FC {} MHz, cluster {} MHz, VDD {:.2f} V (fmax at this VDD: FC {:.0f}, cluster {:.0f} MHz)\n",
                    op.name.empty() ? "" : op.name + ": ", op.fc_mhz, op.cl_mhz, op.vdd, fmax_fc_mhz(p, op.vdd),
                    fmax_cl_mhz(p, op.vdd));
-  s += fmt::format("simulated time   {:.3f} ms, {} frame{}\n", t * 1e3, frames, frames == 1 ? "" : "s");
+  if (win.name == "run") {
+    s += fmt::format("window           the whole run: {:.3f} ms, {} frame{}\n", t * 1e3, frames, frames == 1 ? "" : "s");
+  } else {
+    Energy all = m.total();
+    s += fmt::format("window           {}: {:.3f} ms, {} frame{} (whole run: {:.3f} ms, GAP8 chip {:.3f} mW, total {:.3f} mW, {:.5f} mJ)\n",
+                     win.found ? (win.name == "regions" ? std::string("the top-level regions") : "region " + win.name)
+                               : "'" + win.name + "' never marked: the whole run",
+                     t * 1e3, frames, frames == 1 ? "" : "s", m.seconds() * 1e3, mw(all.chip(), m.seconds()),
+                     mw(all.total(), m.seconds()), all.total() * 1e3);
+  }
   s += fmt::format("{:<22} {:>10} {:>12}\n", "domain", "avg mW", "energy mJ");
   for (Domain d : shown_domains(m))
     s += fmt::format("{:<22} {:>10.3f} {:>12.5f}\n", domain_label(d), mw(e.domain[d], t), e.domain[d] * 1e3);
@@ -118,6 +128,8 @@ std::string power_table(const PowerMeter& m, const PowerSummaryOptions& o) {
                    drone > 0 ? mw(e.total(), t) / drone * 100 : 0.0, drone, p.drone_motors_mw, p.drone_electronics_mw);
   bool fitted = false;
   double si = silicon_chip_mw(m, fitted);
+  if (si > 0 && win.name == "run" && !m.regions().empty())
+    s += "silicon          (the silicon figure is one inference: compare with --power-window regions)\n";
   if (si > 0)
     s += fmt::format("silicon          GAP8 chip {:.1f} mW measured (PULP-Dronet V2, NEMO/DORY); model {:.1f} mW, {:+.1f}% ({})\n", si,
                      mw(e.chip(), t), (mw(e.chip(), t) / si - 1) * 100,
@@ -138,11 +150,25 @@ Json power_json(const PowerMeter& m, const PowerSummaryOptions& o) {
   const PowerModel& model = m.model();
   const OperatingPoint& op = model.op();
   const PowerParams& p = model.params();
-  Energy e = m.total();
-  double t = m.seconds();
+  const PowerMeter::Window win = m.window();
+  Energy e = win.energy;
+  double t = win.seconds;
   unsigned frames = std::max(1u, o.frames);
   Json j = Json::object();
   j.set("params", p.path);
+  Json jw = Json::object();
+  jw.set("name", win.name);
+  jw.set("found", win.found || win.name == "run");
+  jw.set("time_s", t);
+  j.set("window", jw);
+  Json run = Json::object();
+  Energy all = m.total();
+  run.set("time_s", m.seconds());
+  run.set("soc_mw", mw(all.chip(), m.seconds()));
+  run.set("dram_mw", mw(all.domain[kDram], m.seconds()));
+  run.set("total_mw", mw(all.total(), m.seconds()));
+  run.set("energy_mj", all.total() * 1e3);
+  j.set("run", run);
   Json jop = Json::object();
   jop.set("name", op.name);
   jop.set("fc_mhz", op.fc_mhz);

@@ -57,7 +57,9 @@ void PowerOptions::add_options(po::options_description& opts) {
        "power model parameters (JSON; default: gap8_power.json beside gap8sim or in share/gap8sim)")
       ("power-bin", po::value<std::string>(&bin_)->default_value("1us"),
        "waveform bin width (ps, ns, us, ms; 10 ns to 1 s)")
-      ("frames", po::value<unsigned>(&frames_)->default_value(1), "frames the program computes (energy per frame)")
+      ("frames", po::value<unsigned>(&frames_)->default_value(1), "frames the window holds (energy per frame)")
+      ("power-window", po::value<std::string>(&window_)->default_value("run"),
+       "what the power figures cover: run, regions (the top-level regions of the first marking core) or a region's name")
       ("power-csv", po::value<std::string>(&csv_), "write the power waveform as CSV")
       ("power-vcd", po::value<std::string>(&vcd_), "write the power waveform as VCD (real signals, region wires)")
       ("power-html", po::value<std::string>(&html_), "write the power waveform as a self-contained HTML/SVG page");
@@ -66,7 +68,7 @@ void PowerOptions::add_options(po::options_description& opts) {
 
 int PowerOptions::configure(const po::variables_map& vm, soc::SocConfig& cfg) {
   table_ = vm.count("power") != 0;
-  explicit_ = table_ || vm.count("op") || vm.count("vdd") || vm.count("power-params") || !csv_.empty() ||
+  explicit_ = table_ || !vm["power-window"].defaulted() || vm.count("op") || vm.count("vdd") || vm.count("power-params") || !csv_.empty() ||
               !vcd_.empty() || !html_.empty();
   bool wanted = explicit_ || vm.count("report-json");
   if (!wanted) return -1;
@@ -114,6 +116,7 @@ void PowerOptions::attach(soc::Gap8Soc& soc) {
   if (!params_) return;
   bool waveform = !csv_.empty() || !vcd_.empty() || !html_.empty();
   meter_ = std::make_unique<power::PowerMeter>(soc, power::PowerModel(*params_, op_point_), waveform ? bin_ps_ : 0);
+  meter_->set_window(window_);
   meter_->attach();
 }
 
@@ -121,6 +124,8 @@ int PowerOptions::finish(const std::string& program) {
   if (!meter_) return -1;
   meter_->finish();
   for (const std::string& w : meter_->warnings()) spdlog::warn("{}", w);
+  if (explicit_ && !meter_->window().found && window_ != "run")
+    spdlog::warn("power: the program never marked '{}': the figures cover the whole run", window_);
   power::PowerSummaryOptions o{frames_, warnings_};
   if (table_) fmt::print("{}", power::power_table(*meter_, o));
   std::fflush(stdout);
