@@ -128,9 +128,7 @@ std::string power_table(const PowerMeter& m, const PowerSummaryOptions& o) {
                    drone > 0 ? mw(e.total(), t) / drone * 100 : 0.0, drone, p.drone_motors_mw, p.drone_electronics_mw);
   bool fitted = false;
   double si = silicon_chip_mw(m, fitted);
-  if (si > 0 && win.name == "run" && !m.regions().empty())
-    s += "silicon          (the silicon figure is one inference: compare with --power-window regions)\n";
-  if (si > 0)
+  if (si > 0 && win.found && win.name != "run")  // the silicon figure is one PULP-Dronet inference
     s += fmt::format("silicon          GAP8 chip {:.1f} mW measured (PULP-Dronet V2, NEMO/DORY); model {:.1f} mW, {:+.1f}% ({})\n", si,
                      mw(e.chip(), t), (mw(e.chip(), t) / si - 1) * 100,
                      fitted ? "the calibration point: fitted on PULP-Dronet's activity" : "predicted, never fitted");
@@ -348,7 +346,7 @@ std::string waveform_html(const PowerMeter& m, const std::string& program) {
     }
     plot.push_back(b);
   }
-  const double W = 1100, H = 460, L = 70, R = 170, T = 40, B = 60;
+  const double W = 1150, H = 460, L = 70, R = 240, T = 40, B = 60;
   const double pw = W - L - R, ph = H - T - B;
   double t_end = plot.empty() ? 1.0 : static_cast<double>(plot.back().t1_ps);
   double ymax = 0;
@@ -400,8 +398,13 @@ std::string waveform_html(const PowerMeter& m, const std::string& program) {
     s += fmt::format("<line class=\"grid\" x1=\"{}\" x2=\"{}\" y1=\"{:.2f}\" y2=\"{:.2f}\"/>", L, L + pw, Y(v), Y(v));
     s += fmt::format("<text x=\"{}\" y=\"{:.2f}\" text-anchor=\"end\">{:g}</text>\n", L - 6, Y(v) + 4, v);
   }
-  for (int k = 0; k <= 10; ++k) {
-    double ps = t_end * k / 10;
+  // Time ticks at a round step (1, 2 or 5 times a power of ten), about ten of them.
+  double raw = t_end / unit / 10, tstep = std::pow(10.0, std::floor(std::log10(raw)));
+  if (raw / tstep > 5) tstep *= 10;
+  else if (raw / tstep > 2) tstep *= 5;
+  else if (raw / tstep > 1) tstep *= 2;
+  for (int k = 0; k * tstep * unit <= t_end * (1 + 1e-9); ++k) {
+    double ps = k * tstep * unit;
     s += fmt::format("<line class=\"axis\" x1=\"{:.2f}\" x2=\"{:.2f}\" y1=\"{}\" y2=\"{}\"/>", X(ps), X(ps), T + ph, T + ph + 5);
     s += fmt::format("<text x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\">{:.4g}</text>\n", X(ps), T + ph + 18, ps / unit);
   }

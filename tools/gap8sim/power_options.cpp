@@ -88,6 +88,12 @@ int PowerOptions::configure(const po::variables_map& vm, soc::SocConfig& cfg) {
                   "$GAP8SIM_POWER_PARAMS); give --power-params FILE");
     return static_cast<int>(ExitCode::kNoInput);
   }
+  if (std::FILE* f = std::fopen(path.c_str(), "rb"); f != nullptr) {
+    std::fclose(f);
+  } else {
+    spdlog::error("cannot read power parameter file {}", path);
+    return static_cast<int>(ExitCode::kNoInput);
+  }
   try {
     params_ = std::make_unique<power::PowerParams>(power::load_power_params(path));
   } catch (const power::PowerError& e) {
