@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "sim/power/operating_point.hpp"
 #include "sim/version.hpp"
@@ -384,12 +385,16 @@ std::string waveform_html(const PowerMeter& m, const std::string& program) {
     if (iv.depth == 0 && iv.core == band_core) bands.push_back(&iv);
   std::sort(bands.begin(), bands.end(), [](auto* a, auto* b) { return a->t0_ps < b->t0_ps; });
   s += "<g id=\"regions\">\n";
+  std::set<std::string> labelled;
   for (size_t i = 0; i < bands.size(); ++i) {
     const auto& iv = *bands[i];
     double x0 = X(static_cast<double>(iv.t0_ps)), x1 = X(static_cast<double>(iv.t1_ps));
     s += fmt::format("<rect class=\"region{}\" x=\"{:.2f}\" y=\"{}\" width=\"{:.2f}\" height=\"{}\"><title>{}</title></rect>\n",
                      i % 2 ? " odd" : "", x0, T, std::max(0.5, x1 - x0), ph, xml_escape(iv.name));
-    s += fmt::format("<text class=\"region-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"end\" transform=\"rotate(-90 {:.2f} {})\" "
+    // Label a band when it is wide enough or the first of its name (fused tiles repeat names).
+    bool first = labelled.insert(iv.name).second;
+    if (x1 - x0 >= 12 || first)
+      s += fmt::format("<text class=\"region-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"end\" transform=\"rotate(-90 {:.2f} {})\" "
                      "font-size=\"10\">{}</text>\n",
                      (x0 + x1) / 2 + 3, T + 6, (x0 + x1) / 2 + 3, T + 6, xml_escape(iv.name));
   }

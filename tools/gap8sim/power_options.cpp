@@ -97,6 +97,10 @@ int PowerOptions::configure(const po::variables_map& vm, soc::SocConfig& cfg) {
   try {
     params_ = std::make_unique<power::PowerParams>(power::load_power_params(path));
   } catch (const power::PowerError& e) {
+    if (!explicit_) {  // only --report-json: report without power rather than fail the run
+      spdlog::warn("power object left out of the JSON report: bad power parameter file: {}", e.what());
+      return -1;
+    }
     spdlog::error("bad power parameter file: {}", e.what());
     return static_cast<int>(ExitCode::kBadInput);
   }
@@ -108,6 +112,11 @@ int PowerOptions::configure(const po::variables_map& vm, soc::SocConfig& cfg) {
   try {
     op_point_ = power::resolve_operating_point(*params_, req, warnings_);
   } catch (const power::PowerError& e) {
+    if (!explicit_) {
+      spdlog::info("power object left out of the JSON report: {}", e.what());
+      params_.reset();
+      return -1;
+    }
     spdlog::error("{}", e.what());
     return static_cast<int>(ExitCode::kUsage);
   }
