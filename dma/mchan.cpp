@@ -68,7 +68,6 @@ uint32_t Mchan::reg_read(unsigned ch, uint32_t offset, unsigned size) {
                                    now_of_ ? now_of_(ch) : 0));
     unsigned id = static_cast<unsigned>(std::countr_zero(free));
     allocated_ |= 1u << id;
-    busy_counters_ |= 1u << id;
     c.counter = static_cast<int>(id);
     c.words = 0;
     return id;
@@ -153,6 +152,8 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   t.cmd.loc = loc;
   t.channel = ch;
   t.counter = counter;
+  ++outstanding_[counter];
+  busy_counters_ |= 1u << counter;
   t.queued_at = now;
   t.start = std::max(now, l2_free_);
   // Bursts: each external line is cut into bursts of burst_bytes; each one holds the L2 side
@@ -288,7 +289,7 @@ bool Mchan::finish(uint64_t cycle) {
       continue;
     }
     uint64_t end = end_cycle(t);
-    busy_counters_ &= ~(1u << t.counter);
+    if (--outstanding_[t.counter] == 0) busy_counters_ &= ~(1u << t.counter);
     --channels_[t.channel].queued;
     if (t.cmd.event && notify_) {
       uint32_t mask = t.channel == kFcChannel ? 1u : (t.cmd.broadcast ? 0xFFu : 1u << t.channel);

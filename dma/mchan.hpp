@@ -3,13 +3,18 @@
 // window at 0x10201800).
 //
 // Registers (both windows): +0x0 command queue, +0x4 STATUS.
-//   - reading +0x0 allocates a transfer counter (0..15) and returns its id; its STATUS bit is set;
+//   - reading +0x0 allocates a transfer counter (0..15) and returns its id;
 //   - then four writes to +0x0: the command word (size[15:0], TYPE 16 = EXT2LOC, INC 17, 2D 18,
 //     ELE 19, ILE 20, BLE 21), the local (L1) address, the external address, and for 2D
 //     (stride << 16) | len (15-bit fields; the 2D pattern applies to the external side only);
 //   - STATUS reads one busy bit per counter; writing (1 << id) frees a counter, -1 frees all.
-//   A counter's busy bit stays set after the transfer ends until software frees it; the transfer's
-//   end raises event 8 on the requesting core (or every core with BLE) when ELE is set.
+//   Every command a core queues goes on the counter it allocated last; several may share one
+//   (DORY allocates once per layer). The counter's busy bit is set while any of its transfers is
+//   pending and clears when the last one ends; an allocated counter with nothing queued reads idle
+//   [U: inferred from DORY, whose cores all allocate and wait even when a tile gives them no row
+//   to move]; software frees the counter (the
+//   id stays allocated until then). A transfer's end raises event 8 on the requesting core (or
+//   every core with BLE) when ELE is set.
 //
 // Timing (one cluster cycle = one step; every figure is a field of MchanConfig):
 //   - transfers are served in queue order; a transfer starts when it is queued and the L2 side is
@@ -32,6 +37,7 @@
 // iteration per word and no per-cycle work.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -192,6 +198,10 @@ class Mchan {
   std::vector<Channel> channels_;
   uint32_t busy_counters_ = 0;  ///< STATUS: allocated and not yet ended
   uint32_t allocated_ = 0;      ///< counters allocated and not yet freed
+  /// Transfers queued and not yet ended, per counter: a core may queue several transfers on the
+  /// counter it allocated (DORY's mchan_alloc once, then many mchan_transfer); STATUS stays busy
+  /// until the last one ends.
+  std::array<uint32_t, 32> outstanding_{};
   uint32_t waiting_ = 0;        ///< channels whose command store is back-pressured
   unsigned select_beats(uint64_t now);
   struct PortBeat {

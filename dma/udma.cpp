@@ -52,6 +52,23 @@ void Udma::load_flash(const std::string& path) {
   std::memcpy(hyperflash_.data(), bytes.data(), bytes.size());
 }
 
+bool Udma::load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, uint32_t memsz) {
+  if (paddr < kL3LoadBase) return false;
+  uint64_t ext = paddr - kL3LoadBase;
+  std::vector<uint8_t>* mem = nullptr;
+  if (ext + memsz <= config_.hyperram_size) {
+    mem = &hyperram();
+  } else if (ext >= kFlashBase && ext - kFlashBase + memsz <= config_.hyperflash_size) {
+    mem = &hyperflash();
+    ext -= kFlashBase;
+  } else {
+    return false;
+  }
+  std::memcpy(mem->data() + ext, data, filesz);
+  std::memset(mem->data() + ext + filesz, 0, memsz - filesz);
+  return true;
+}
+
 void Udma::unmodelled(uint32_t offset, unsigned size, bool write) const {
   throw GuestFault(fmt::format("{} of {} bytes at uDMA offset 0x{:03x}: register not modelled",
                                write ? "store" : "load", size, offset));

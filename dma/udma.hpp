@@ -96,6 +96,16 @@ class Udma final : public memory::Device {
   /// BadInputError if it is larger than the flash.
   void load_flash(const std::string& path);
 
+  /// Load-only L3 window of the ELF loader: GAP8 has no memory-mapped L3, so a program that wants
+  /// data in HyperRAM or HyperFlash at start-up (as the SDK's flasher and readfs put it there)
+  /// links it at kL3LoadBase + the HyperBus EXT_ADDR: [0x80000000, +8 MB) is the HyperRAM,
+  /// [0x81000000, +64 MB) the HyperFlash. No core can address this window (an access is an
+  /// unmapped-address fault); only the loader writes it, after --flash, so a segment wins over it.
+  static constexpr uint32_t kL3LoadBase = 0x80000000;
+  /// Places an ELF segment at [paddr, paddr + memsz) of that window (bytes past filesz are zero);
+  /// false if the range is not inside one of the two memories.
+  bool load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, uint32_t memsz);
+
   struct Stats {
     uint64_t transfers = 0, bytes = 0;
   };

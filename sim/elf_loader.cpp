@@ -59,7 +59,7 @@ void read_symbols(Elf* e, LoadedProgram& prog) {
 
 }  // namespace
 
-LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view) {
+LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view, const ExtraSegmentLoader& extra) {
   if (elf_version(EV_CURRENT) == EV_NONE) throw std::runtime_error("libelf initialisation failed");
   Fd fd;
   fd.fd = open(path.c_str(), O_RDONLY);
@@ -96,6 +96,13 @@ LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view) {
     if (addr + ph.p_memsz > (uint64_t{1} << 32))
       bad(path, fmt::format("segment {} at 0x{:x} wraps the 32-bit address space", i, addr));
     const memory::Window* w = view.find_ram(static_cast<uint32_t>(addr), static_cast<uint32_t>(ph.p_memsz));
+    if (w == nullptr && extra &&
+        extra(static_cast<uint32_t>(addr), reinterpret_cast<const uint8_t*>(image + ph.p_offset),
+              static_cast<uint32_t>(ph.p_filesz), static_cast<uint32_t>(ph.p_memsz))) {
+      ++prog.segments;
+      prog.bytes += ph.p_memsz;
+      continue;
+    }
     if (w == nullptr) {
       const memory::Window* start = view.find(static_cast<uint32_t>(addr));
       bad(path, fmt::format("segment {} [0x{:08x}, 0x{:08x}) is outside GAP8 memory{}", i, addr,

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "memory/address_space.hpp"
@@ -22,7 +23,13 @@ struct LoadedProgram {
   uint64_t bytes = 0;
 };
 
+/// Places a segment that is not in the view's RAM (for example one linked to load-only L3
+/// addresses): returns false if it does not own the range [paddr, paddr + memsz).
+using ExtraSegmentLoader =
+    std::function<bool(uint32_t paddr, const uint8_t* data, uint32_t filesz, uint32_t memsz)>;
+
 /// Throws NoInputError if the file cannot be opened, BadInputError for anything not loadable.
-LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view);
+/// Segments outside the view's RAM go to `extra` (if given) before they are an error.
+LoadedProgram load_elf(const std::string& path, memory::AddressSpace& view, const ExtraSegmentLoader& extra = {});
 
 }  // namespace gap8::sim

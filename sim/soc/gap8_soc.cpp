@@ -103,7 +103,12 @@ Gap8Soc::Gap8Soc(SocConfig config)
   udma_.set_soc_event([this](unsigned, uint64_t ps) {
     fc_eu_.trigger(1, cluster::event::kSocEvent, ceil_div(ps, fc_period_ps_));
   });
-  udma_.set_on_activity([this] { fc_->request_stop(); });
+  // A transfer queued by either domain: both return to the run loop, which then stops at its end
+  // (a cluster core polling a channel's pending bits must see it end).
+  udma_.set_on_activity([this] {
+    fc_->request_stop();
+    cluster_->stop();
+  });
   if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
   if (config_.uart_path.empty()) {
     udma_.set_uart_sink(write_to_stdout);
@@ -126,7 +131,11 @@ Gap8Soc::~Gap8Soc() {
 }
 
 const sim::LoadedProgram& Gap8Soc::load(const std::string& elf_path) {
-  program_ = sim::load_elf(elf_path, fc_view_);
+  // Segments linked to the load-only L3 window go to the HyperRAM / HyperFlash (dma/udma.hpp).
+  program_ = sim::load_elf(elf_path, fc_view_, [this](uint32_t paddr, const uint8_t* data, uint32_t filesz,
+                                                       uint32_t memsz) {
+    return udma_.load_segment(paddr, data, filesz, memsz);
+  });
   fc_->reset(program_.entry);
   return program_;
 }

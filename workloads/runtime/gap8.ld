@@ -25,6 +25,11 @@ MEMORY
     L2      (rwx) : ORIGIN = 0x1C000000, LENGTH = 512K
     FC_TCDM (rw)  : ORIGIN = 0x1B000000, LENGTH = 16K
     L1      (rw)  : ORIGIN = 0x10000000, LENGTH = 64K
+    /* Load-only L3 window of gap8sim's ELF loader (dma/udma.hpp): not addressable by any core;
+     * data linked here is placed in the HyperRAM / HyperFlash and read with the micro-DMA at the
+     * HyperBus address (symbol - 0x80000000). */
+    L3_HYPERRAM   (r) : ORIGIN = 0x80000000, LENGTH = 8M
+    L3_HYPERFLASH (r) : ORIGIN = 0x81000000, LENGTH = 64M
 }
 
 __stack_size = DEFINED(__stack_size) ? __stack_size : 8K;
@@ -38,6 +43,8 @@ PHDRS
     tls     PT_TLS;
     tcdm    PT_LOAD FLAGS(6);   /* R W */
     l1      PT_LOAD FLAGS(6);   /* R W */
+    l3ram   PT_LOAD FLAGS(4);   /* R, HyperRAM (load-only window) */
+    l3flash PT_LOAD FLAGS(4);   /* R, HyperFlash (load-only window) */
 }
 
 SECTIONS
@@ -176,6 +183,15 @@ SECTIONS
         . += __cl_nb_stacks * __cl_stack_size;
         __l1_stacks_top = .;
     } > L1 :l1
+
+    /* L3 (HyperRAM, HyperFlash): sections .l3_hyperram / .l3_hyperflash. */
+    .l3_hyperram ORIGIN(L3_HYPERRAM) : {
+        *(.l3_hyperram .l3_hyperram.*)
+    } > L3_HYPERRAM :l3ram
+
+    .l3_hyperflash ORIGIN(L3_HYPERFLASH) : {
+        *(.l3_hyperflash .l3_hyperflash.*)
+    } > L3_HYPERFLASH :l3flash
 
     ASSERT(__l1_bss_end <= __l1_stacks_bottom, "gap8.ld: L1 data overlaps the cluster stacks")
     ASSERT(ADDR(.vectors) == 0x1C000000, "gap8.ld: .vectors must start at 0x1C000000")
