@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -206,6 +207,9 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("output steering %d collision %d\n", L[14].v[0], L[14].v[1]);
+    // The graph's Sigmoid (model_int.onnx applies it to the raw int32 MatMul output), in millionths.
+    long p = std::lround(1e6 / (1.0 + std::exp(-static_cast<double>(L[14].v[1]))));
+    std::printf("collision probability %ld.%06ld\n", p / 1000000, p % 1000000);
     if (dump >= 0 && dump < static_cast<int>(L.size()))
       for (int32_t v : L[dump].v) std::printf("%d.000,\\\n", v);
     if (!golden.empty()) std::fprintf(stderr, "%s: %d of 15 layers differ from %s\n", bad_layers ? "FAIL" : "PASS", bad_layers, golden.c_str());

@@ -1,6 +1,8 @@
 # Runs dronet.elf on gap8sim and dronet_ref on the same input; their checksum lines (15 layers) and
 # output line must be equal. With GOLDEN, dronet_ref also checks every layer against the golden files.
-#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] -P ...
+# With FLASH, the input is given to gap8sim in the HyperFlash (--flash INPUT); without, the ELF's
+# built-in input must be INPUT.
+#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] [-DFLASH=1] -P ...
 set(ref_args ${WEIGHTS} ${INPUT})
 if(DEFINED GOLDEN)
   list(APPEND ref_args --golden ${GOLDEN})
@@ -9,14 +11,27 @@ execute_process(COMMAND ${REF} ${ref_args} OUTPUT_VARIABLE ref_out ERROR_VARIABL
 if(NOT ref_rc EQUAL 0)
   message(FATAL_ERROR "dronet_ref failed (${ref_rc}):\n${ref_err}")
 endif()
-execute_process(COMMAND ${SIM} ${ELF} OUTPUT_VARIABLE sim_out ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc TIMEOUT 120)
+set(sim_args)
+if(DEFINED FLASH)
+  set(sim_args --flash ${INPUT})
+endif()
+execute_process(COMMAND ${SIM} ${sim_args} ${ELF} OUTPUT_VARIABLE sim_out ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc TIMEOUT 120)
 if(NOT sim_rc EQUAL 0)
   message(FATAL_ERROR "gap8sim ${ELF} exited with ${sim_rc}:\n${sim_out}\n${sim_err}")
 endif()
-string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9]+ collision [-0-9]+)" want "${ref_out}")
-string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9]+ collision [-0-9]+)" got "${sim_out}")
+if(DEFINED FLASH)
+  set(want_input "input: flash")
+else()
+  set(want_input "input: built-in")
+endif()
+string(FIND "${sim_out}" "${want_input}" at)
+if(at LESS 0)
+  message(FATAL_ERROR "gap8sim ${ELF} did not read its input from the expected place ('${want_input}'):\n${sim_out}")
+endif()
+string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9]+ collision [-0-9]+|collision probability [0-9.]+)" want "${ref_out}")
+string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9]+ collision [-0-9]+|collision probability [0-9.]+)" got "${sim_out}")
 list(LENGTH want n)
-if(NOT n EQUAL 16 OR NOT "${got}" STREQUAL "${want}")
+if(NOT n EQUAL 17 OR NOT "${got}" STREQUAL "${want}")
   message(FATAL_ERROR "GAP8 run differs from dronet_ref\n--- gap8sim ---\n${sim_out}\n--- dronet_ref ---\n${ref_out}")
 endif()
 message(STATUS "${sim_out}")

@@ -1,21 +1,14 @@
-# PULP-Dronet V2 on the 8-core cluster. The input frame is linked into the ELF at build time:
-#   -DDRONET_INPUT=/path/to/frame.pgm (a binary 200x200 8-bit PGM; default: the golden input.txt
+# PULP-Dronet V2 on the 8-core cluster. The weight image and a built-in input frame are linked
+# into the ELF's L3 (HyperRAM) segment; another frame is given at run time with
+# `gap8sim --flash frame.pgm dronet.elf` (a binary 200x200 8-bit PGM).
+#   -DDRONET_INPUT=/path/to/frame.pgm changes the built-in frame (default: the golden input.txt,
 #   converted to generated/input.pgm by tools/dronet/convert.py).
-# Also built: dronet_frame1.elf and dronet_frame5.elf (frames/frame_1.pgm, frame_5.pgm) for the tests.
-set(DRONET_INPUT "${CMAKE_CURRENT_SOURCE_DIR}/generated/input.pgm" CACHE FILEPATH "Input PGM linked into dronet.elf")
-option(DRONET_PROFILE "Mark layers with gap8_profile.h region markers (needs the simulator's profiling window)" OFF)
+set(DRONET_INPUT "${CMAKE_CURRENT_SOURCE_DIR}/generated/input.pgm" CACHE FILEPATH "Built-in input PGM of dronet.elf")
 
-function(dronet_elf name input)
-  gap8_program(${name} dronet.c kernels.c data.S)
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/generated")
-  target_compile_definitions(${name} PRIVATE
-    DRONET_WEIGHTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/generated/dronet_weights.bin"
-    DRONET_INPUT_FILE="${input}"
-    GAP8_PROFILE=$<BOOL:${DRONET_PROFILE}>)
-  set_source_files_properties(data.S TARGET_DIRECTORY ${name} PROPERTIES
-    OBJECT_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generated/dronet_weights.bin;${input}")
-endfunction()
-
-dronet_elf(dronet "${DRONET_INPUT}")
-dronet_elf(dronet_frame1 "${CMAKE_CURRENT_SOURCE_DIR}/frames/frame_1.pgm")
-dronet_elf(dronet_frame5 "${CMAKE_CURRENT_SOURCE_DIR}/frames/frame_5.pgm")
+gap8_program(dronet dronet.c kernels.c data.S)
+target_include_directories(dronet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/generated")
+target_compile_definitions(dronet PRIVATE
+  DRONET_WEIGHTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/generated/dronet_weights.bin"
+  DRONET_INPUT_FILE="${DRONET_INPUT}")
+set_source_files_properties(data.S TARGET_DIRECTORY dronet PROPERTIES
+  OBJECT_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generated/dronet_weights.bin;${DRONET_INPUT}")

@@ -1,264 +1,359 @@
 /*
- * dronet.c - PULP-Dronet V2 (NEMO/DORY integer network, 15 DORY layers) on GAP8.
+ * dronet.c - PULP-Dronet V2 (NEMO/DORY integer network, 15 DORY layers) on GAP8, deployed as DORY
+ * deploys it (../../../shared/dronet/TOPOLOGY.md, "How DORY runs it").
  *
- * The FC parses the input PGM, starts the cluster and offloads the network; all 8 cluster cores run
- * the layer loop (as DORY's network_run does), core 0 reads the performance counters around each
- * layer (as DORY's --perf_layer does). Weights and activations live in L2; every layer moves tiles
- * to L1 (TOPOLOGY.md tile sizes), runs the PULP-NN style kernels of kernels.c on the tile and moves
- * the output tile back. The moves are done by the cores (copy_rows_parallel/copy_words_parallel),
- * one tile at a time; a DMA version replaces them with double-buffered cluster-DMA transfers.
+ * Memory:
+ *   - L3: the weight image (tools/dronet/convert.py) and the built-in input frame sit in HyperRAM,
+ *     placed there by the ELF loader (data.S links them to gap8sim's load-only L3 window, see
+ *     dma/udma.hpp). A frame given with `gap8sim --flash frame.pgm` (a binary 200x200 PGM at the
+ *     start of the HyperFlash) replaces the built-in one.
+ *   - L2: one 410,000 B arena (DORY's l2 buffer) holding the activations and two weight buffers
+ *     (the running layer's and the next one's), at the offsets of l2_plan below.
+ *   - L1: one 38,000 B arena (DORY's pmsis_l1_malloc(38000)): x, y, W and kappa/lambda slots, two of
+ *     each when the layer has more than one tile, and the im2col buffers of the 8 cores.
  *
- * Deviations from DORY, forced by the memory map (no L3 in gap8sim, 512 KB L2 holding the whole
- * 331 KB weight image): layer 0 (conv 5x5) and layer 1 (max pool) are fused per tile, the conv
- * output tile is pooled in L1, so the 320 KB layer-0 output never exists in L2; layer 4 (RB1
- * bypass) runs before layer 3 so that the layer-1 buffer can be reused. Layer 0's weight rows are
- * padded from 25 to 28 bytes (convert.py) so its inner loop runs 7 full iterations instead of
- * 6 plus a scalar tail.
+ * Per layer (all 8 cluster cores run the layer loop, as DORY's network_run):
+ *   - cluster core 0 waits for this layer's weights (L3 -> L2, micro-DMA, queued during the
+ *     previous layer) and queues the next layer's;
+ *   - the tiles (TOPOLOGY.md table, loop order cout-tile -> h -> w, input channels never tiled for
+ *     the convolutions) are double-buffered between L2 and L1 by the cluster DMA: while the cores run
+ *     the kernel on tile i, the DMA brings tile i+1 (input rows split across the cores, one transfer
+ *     per row; the weight tile and kappa/lambda by core 0 when the cout tile changes) and writes tile
+ *     i-1 back (one transfer per output pixel of the tile's channels, split across the cores);
+ *   - kernels (kernels.c): PULP-NN's conv_Ho_parallel with the 4x2 matmul, maxpool, add,
+ *     linear_out_32.
+ * Layers run in the topology's order 0..14; nothing is fused.
  *
- * Output: per layer "layer N checksum 0x........" (the checksum of dronet_ref, order-independent
- * so that layer 0 can be summed tile by tile; any single wrong value changes it), the two output
- * neurons, then the cycle table.
+ * Output: per layer "layer N checksum 0x........" (the checksum of dronet_ref), the two raw output
+ * neurons, the collision probability (the graph's Sigmoid of the second one), then the cycle table
+ * (core 0's performance counters around each layer, as DORY's --perf_layer). Each layer is also a
+ * gap8sim profiler region (gap8_profile.h, costs no simulated cycles).
  */
 #include <stdint.h>
 #include <stdio.h>
 
+#include "dory_dma.h"
 #include "dronet_model.h"
 #include "gap8_cluster.h"
-#include "kernels.h"
-#ifndef GAP8_PROFILE
-#define GAP8_PROFILE 0
-#endif
-#if GAP8_PROFILE
 #include "gap8_profile.h"
-#endif
+#include "kernels.h"
 
-extern const uint8_t dronet_weights[];
-extern const uint8_t dronet_input_pgm[], dronet_input_pgm_end[];
+/* Linked to the L3 load window by data.S (addresses 0x80000000 + HyperBus EXT_ADDR). */
+extern const uint8_t dronet_weights_l3[];
+extern const uint8_t dronet_input_l3[], dronet_input_l3_end[];
+#define L3_LOAD_BASE 0x80000000u
+#define L3_ADDR(sym) ((uint32_t)(uintptr_t)(sym) - L3_LOAD_BASE)
 
 #define NLAYERS 15
-static const char *const layer_names[NLAYERS] = {
-    "ConvBNRelu0", "MaxPool1", "ConvBNRelu2", "ConvBNRelu3", "ConvBNRelu4", "AddRelu5", "ConvBNRelu6", "ConvBNRelu7",
-    "ConvBNRelu8", "AddRelu9", "ConvBNRelu10", "ConvBNRelu11", "ConvBNRelu12", "AddRelu13", "MatMul14_last"};
-static const uint32_t layer_macs[NLAYERS] = {8000000, 0, 5760000, 5760000, 640000, 0, 3115008, 6230016,
-                                             346112, 0, 3612672, 7225344, 401408, 0, 12544};
+enum { CONV, POOL, ADD, LINEAR };
+
+typedef struct {
+    const char *name;
+    uint32_t macs;
+    uint8_t kind, k, stride, pad;
+    uint16_t h, w, cin, cout; /* input h x w x cin, output channels */
+    uint16_t th, tw, tc;      /* output tile (TOPOLOGY.md) */
+    uint32_t in, in2, out;    /* arena offsets of the input(s) and the output */
+    uint32_t wsrc, wsize;     /* the layer's block in the weight image (0 bytes: none) */
+    uint32_t wbuf;            /* arena offset of its L2 weight buffer */
+} layer_t;
+
+#define CONV_WSIZE(cout, k4) ((cout) * (k4) + 16u * (cout))
+
+/* The L2 plan (410,000 B, like DORY's): the peak is layer 1 (its 320,000 B input and 80,000 B
+ * output, plus layer 2's weights arriving). Offsets were laid out by hand so that every buffer is
+ * disjoint from every other buffer live at the same time: during layer i, its inputs, its output,
+ * activations kept for a later layer (the ResBlock inputs), its weights and the next layer's. */
+#define L2_ARENA 410000
+static const layer_t layers[NLAYERS] = {
+    /* name          MACs  kind  k s p    h    w cin cout  th  tw  tc      in     in2     out   wsrc / wsize                      wbuf */
+    {"ConvBNRelu0", 8000000, CONV, 5, 2, 2, 200, 200, 1, 32, 16, 28, 32, 320000, 0, 0, DRONET_L0_W, CONV_WSIZE(32, 28), 360000},
+    {"MaxPool1", 0, POOL, 2, 2, 0, 100, 100, 32, 32, 11, 11, 31, 0, 0, 320000, 0, 0, 0},
+    {"ConvBNRelu2", 5760000, CONV, 3, 2, 1, 50, 50, 32, 32, 8, 4, 32, 320000, 0, 0, DRONET_L2_W, CONV_WSIZE(32, 288), 400000},
+    {"ConvBNRelu3", 5760000, CONV, 3, 1, 1, 25, 25, 32, 32, 8, 10, 32, 0, 0, 29728, DRONET_L3_W, CONV_WSIZE(32, 288), 20000},
+    {"ConvBNRelu4", 640000, CONV, 1, 2, 0, 50, 50, 32, 32, 8, 14, 32, 320000, 0, 51264, DRONET_L4_W, CONV_WSIZE(32, 32), 49728},
+    {"AddRelu5", 0, ADD, 0, 0, 0, 25, 25, 32, 32, 14, 14, 32, 29728, 51264, 90720, 0, 0, 0},
+    {"ConvBNRelu6", 3115008, CONV, 3, 2, 1, 25, 25, 32, 64, 8, 4, 32, 90720, 0, 110720, DRONET_L6_W, CONV_WSIZE(64, 288), 71264},
+    {"ConvBNRelu7", 6230016, CONV, 3, 1, 1, 13, 13, 64, 64, 8, 4, 16, 110720, 0, 159424, DRONET_L7_W, CONV_WSIZE(64, 576), 121536},
+    {"ConvBNRelu8", 346112, CONV, 1, 2, 0, 25, 25, 32, 64, 13, 13, 64, 90720, 0, 173312, DRONET_L8_W, CONV_WSIZE(64, 32), 170240},
+    {"AddRelu9", 0, ADD, 0, 0, 0, 13, 13, 64, 64, 13, 13, 64, 159424, 173312, 259904, 0, 0, 0},
+    {"ConvBNRelu10", 3612672, CONV, 3, 2, 1, 13, 13, 64, 128, 7, 4, 8, 259904, 0, 0, DRONET_L10_W, CONV_WSIZE(128, 576), 184128},
+    {"ConvBNRelu11", 7225344, CONV, 3, 1, 1, 7, 7, 128, 128, 7, 2, 4, 0, 0, 155776, DRONET_L11_W, CONV_WSIZE(128, 1152), 6272},
+    {"ConvBNRelu12", 401408, CONV, 1, 2, 0, 13, 13, 64, 128, 7, 7, 128, 259904, 0, 172288, DRONET_L12_W, CONV_WSIZE(128, 64), 162048},
+    {"AddRelu13", 0, ADD, 0, 0, 0, 7, 7, 128, 128, 7, 7, 128, 155776, 172288, 191104, 0, 0, 0},
+    {"MatMul14_last", 12544, LINEAR, 0, 0, 0, 1, 1, 6272, 2, 1, 1, 2, 191104, 0, 197376, DRONET_L14_W, 2 * 6272, 178560},
+};
 
 /* Results, written by cluster core 0, read by the FC. */
 static uint32_t cycles[NLAYERS], instrs[NLAYERS], tcdm_cont[NLAYERS], checks[NLAYERS];
 static int32_t fc_out[2];
 
-/* L2 activation arena: offsets chosen so that every live tensor fits (see the comment above). */
-static uint8_t l2_act[120000] __attribute__((aligned(8)));
-static const uint8_t *input_pixels;
+static uint8_t l2[L2_ARENA] __attribute__((aligned(8)));
 
-/* L1: the tile arena and the per-core checksum partials. */
-#define L1_ARENA 44000
+#define L1_ARENA 38000
 static uint8_t l1[L1_ARENA] __attribute__((aligned(8))) GAP8_L1_BSS;
 static volatile uint32_t partial[NCORES] GAP8_L1_BSS;
 
-static inline void perf_begin(int layer)
+static inline int min_i(int a, int b) { return a < b ? a : b; }
+static inline int max_i(int a, int b) { return a > b ? a : b; }
+static inline uint32_t align8(uint32_t n) { return (n + 7u) & ~7u; }
+
+static int conv_k4(const layer_t *L) { return (L->k * L->k * L->cin + 3) & ~3; }
+static int out_h(const layer_t *L) { return L->kind == CONV || L->kind == POOL ? (L->h + 2 * L->pad - L->k) / L->stride + 1 : L->h; }
+static int out_w(const layer_t *L) { return L->kind == CONV || L->kind == POOL ? (L->w + 2 * L->pad - L->k) / L->stride + 1 : L->w; }
+
+/* One tile: the output region and the input region it needs. */
+typedef struct {
+    int ct, tc, oy0, oh, ox0, ow;     /* output channels, rows, columns */
+    int ry0, ry1, rx0, rx1;           /* input rows/columns present (clipped to the tensor) */
+    int pt, pb, pl, pr;               /* zero padding around them */
+} tile_t;
+
+static void tile_at(const layer_t *L, int idx, tile_t *t)
 {
-    if (gap8_core_id() == 0) {
-#if GAP8_PROFILE
-        gap8_region_begin(layer_names[layer], layer_macs[layer]);
-#else
-        (void)layer;
-#endif
-        gap8_perf_reset();
-        gap8_perf_start();
+    const int ho = out_h(L), wo = out_w(L);
+    const int nh = (ho + L->th - 1) / L->th, nw = (wo + L->tw - 1) / L->tw;
+    const int ic = idx / (nh * nw), ih = (idx / nw) % nh, iw = idx % nw;
+    t->ct = ic * L->tc;
+    t->tc = min_i(L->tc, L->cout - t->ct);
+    t->oy0 = ih * L->th;
+    t->oh = min_i(L->th, ho - t->oy0);
+    t->ox0 = iw * L->tw;
+    t->ow = min_i(L->tw, wo - t->ox0);
+    if (L->kind == CONV || L->kind == POOL) {
+        const int iy0 = t->oy0 * L->stride - L->pad, iy1 = (t->oy0 + t->oh - 1) * L->stride - L->pad + L->k;
+        const int ix0 = t->ox0 * L->stride - L->pad, ix1 = (t->ox0 + t->ow - 1) * L->stride - L->pad + L->k;
+        t->ry0 = max_i(0, iy0), t->ry1 = min_i(L->h, iy1), t->rx0 = max_i(0, ix0), t->rx1 = min_i(L->w, ix1);
+        t->pt = t->ry0 - iy0, t->pb = iy1 - t->ry1, t->pl = t->rx0 - ix0, t->pr = ix1 - t->rx1;
+    } else {
+        t->ry0 = t->oy0, t->ry1 = t->oy0 + t->oh, t->rx0 = t->ox0, t->rx1 = t->ox0 + t->ow;
+        t->pt = t->pb = t->pl = t->pr = 0;
     }
 }
 
-static inline void perf_end(int layer)
+static int tile_count(const layer_t *L)
 {
-    if (gap8_core_id() == 0) {
-        gap8_perf_stop();
-        cycles[layer] += gap8_perf_read(GAP8_PERF_CYCLES);
-        instrs[layer] += gap8_perf_read(GAP8_PERF_INSTR);
-        tcdm_cont[layer] += gap8_perf_read(GAP8_PERF_TCDM_CONT);
-#if GAP8_PROFILE
-        gap8_region_end(layer_names[layer]);
-#endif
+    const int ho = out_h(L), wo = out_w(L);
+    return ((L->cout + L->tc - 1) / L->tc) * ((ho + L->th - 1) / L->th) * ((wo + L->tw - 1) / L->tw);
+}
+
+/* The L1 layout of a layer. */
+typedef struct {
+    uint8_t *x[2], *x2[2], *y[2], *w[2], *kl[2], *im2col;
+} l1_plan_t;
+
+static int l1_layout(const layer_t *L, l1_plan_t *p)
+{
+    const int ntiles = tile_count(L), ncout = (L->cout + L->tc - 1) / L->tc;
+    const int nx = ntiles > 1 ? 2 : 1, nwb = ncout > 1 ? 2 : 1;
+    const int xc = L->kind == POOL ? L->tc : L->cin;
+    uint32_t xrows = L->th, xcols = L->tw;
+    if (L->kind == CONV || L->kind == POOL)
+        xrows = (L->th - 1) * L->stride + L->k, xcols = (L->tw - 1) * L->stride + L->k;
+    if (L->kind == LINEAR) xrows = 1, xcols = 1;
+    const uint32_t xs = align8(xrows * xcols * xc);
+    const uint32_t ys = align8(L->kind == LINEAR ? 4u * L->cout : (uint32_t)L->th * L->tw * L->tc);
+    const uint32_t ws = L->kind == CONV ? (uint32_t)L->tc * conv_k4(L) : (L->kind == LINEAR ? L->wsize : 0);
+    const uint32_t ks = L->kind == CONV ? 16u * L->tc : 0;
+    uint8_t *q = l1;
+    for (int i = 0; i < 2; ++i) p->x[i] = q + (i % nx) * xs;
+    q += nx * xs;
+    for (int i = 0; i < 2; ++i) p->x2[i] = q + (i % nx) * xs;
+    if (L->kind == ADD) q += nx * xs;
+    for (int i = 0; i < 2; ++i) p->y[i] = q + (i % nx) * ys;
+    q += nx * ys;
+    for (int i = 0; i < 2; ++i) p->w[i] = q + (i % nwb) * ws;
+    q += nwb * ws;
+    for (int i = 0; i < 2; ++i) p->kl[i] = q + (i % nwb) * ks;
+    q += nwb * ks;
+    p->im2col = q;
+    if (L->kind == CONV) q += NCORES * 2 * conv_k4(L);
+    return q <= l1 + L1_ARENA;
+}
+
+/* Queues tile t's input(s) into L1 (input rows split across the cores; a row is contiguous in L2
+ * unless the channels are tiled, then it is one 2-D transfer of channel runs). */
+static void issue_x(const layer_t *L, const tile_t *t, uint8_t *x, uint8_t *x2)
+{
+    const int core = (int)gap8_core_id();
+    if (L->kind == LINEAR) {
+        if (core == 0) dory_dma_1d(l2 + L->in, x, L->cin, 1);
+        return;
+    }
+    const int xc = L->kind == POOL ? t->tc : L->cin, row = (t->rx1 - t->rx0) * xc;
+    for (int r = core; r < t->ry1 - t->ry0; r += NCORES) {
+        const uint32_t src = ((uint32_t)(t->ry0 + r) * L->w + t->rx0) * L->cin + (L->kind == POOL ? t->ct : 0);
+        if (xc == L->cin) {
+            dory_dma_1d(l2 + L->in + src, x + r * row, row, 1);
+            if (L->kind == ADD) dory_dma_1d(l2 + L->in2 + src, x2 + r * row, row, 1);
+        } else {
+            dory_dma_2d(l2 + L->in + src, x + r * row, row, L->cin, xc, 1);
+        }
     }
 }
 
-/* Adds this core's checksum partial of a region to checks[layer] (ends with a barrier). */
-static void checksum_add(int layer, const uint8_t *p, int nrows, int row_bytes, int stride, uint32_t idx0,
-                         uint32_t idx_stride)
+/* Queues the weight tile of output channels [ct, ct + tc) and its kappa/lambda (core 0). */
+static void issue_w(const layer_t *L, int ct, int tc, uint8_t *w, uint8_t *kl)
 {
-    partial[gap8_core_id()] = checksum_rows(p, nrows, row_bytes, stride, idx0, idx_stride);
+    if (gap8_core_id() != 0) return;
+    const uint8_t *src = l2 + L->wbuf;
+    if (L->kind == LINEAR) {
+        dory_dma_1d(src, w, L->wsize, 1);
+        return;
+    }
+    const int k4 = conv_k4(L);
+    dory_dma_1d(src + ct * k4, w, tc * k4, 1);
+    dory_dma_1d(src + L->cout * k4 + ct * 8, kl, tc * 8, 1);
+    dory_dma_1d(src + L->cout * k4 + L->cout * 8 + ct * 8, kl + tc * 8, tc * 8, 1);
+}
+
+/* Queues tile t's output back to L2: one transfer per output pixel (its tc channels), the pixels
+ * split across the cores. */
+static void issue_y(const layer_t *L, const tile_t *t, const uint8_t *y)
+{
+    const int core = (int)gap8_core_id(), wo = out_w(L);
+    if (L->kind == LINEAR) {
+        if (core == 0) dory_dma_1d(l2 + L->out, (void *)y, 4u * L->cout, 0);
+        return;
+    }
+    for (int p = core; p < t->oh * t->ow; p += NCORES) {
+        const int r = p / t->ow, c = p % t->ow;
+        dory_dma_1d(l2 + L->out + ((uint32_t)(t->oy0 + r) * wo + t->ox0 + c) * L->cout + t->ct, (void *)(y + p * t->tc),
+                    t->tc, 0);
+    }
+}
+
+static void run_kernel(const layer_t *L, const tile_t *t, const l1_plan_t *p, int slot, int wslot)
+{
+    switch (L->kind) {
+    case CONV: {
+        const int64_t *kappa = (const int64_t *)p->kl[wslot];
+        conv_tile_t ct = {p->x[slot], t->ry1 - t->ry0, t->rx1 - t->rx0, L->cin, t->pt, t->pb, t->pl, t->pr,
+                          (const int8_t *)p->w[wslot], L->k, L->stride, conv_k4(L), t->tc, kappa, kappa + t->tc,
+                          DRONET_REQ_SHIFT, p->y[slot], t->oh, t->ow, p->im2col};
+        conv_ho_parallel(&ct);
+        break;
+    }
+    case POOL: maxpool2_parallel(p->x[slot], 2 * t->oh, 2 * t->ow, t->tc, p->y[slot]); break;
+    case ADD:
+        add_parallel(p->x[slot], p->x2[slot], p->y[slot], t->oh * t->ow * L->cout, DRONET_ADD_MUL1, DRONET_ADD_MUL2,
+                     DRONET_ADD_SHIFT);
+        break;
+    default: linear_out32_parallel(p->x[slot], (const int8_t *)p->w[wslot], L->cin, L->cout, (int32_t *)p->y[slot]);
+    }
+}
+
+/* The layer's tile loop, DORY's layer template: first tile and weights in, then per tile: queue
+ * the next tile (and weights if the cout tile changes), kernel, wait for the DMA, queue this tile's
+ * output, barrier. */
+static void run_layer(const layer_t *L)
+{
+    l1_plan_t p;
+    if (!l1_layout(L, &p)) {
+        if (gap8_core_id() == 0) printf("%s: the L1 tiles do not fit %d B\n", L->name, L1_ARENA);
+        return;
+    }
+    const int n = tile_count(L);
+    const uint32_t id = dory_dma_alloc();
+    tile_t cur, next;
+    int wslot = 0;
+    tile_at(L, 0, &cur);
+    next = cur;
+    if (L->kind == CONV)
+        for (int i = (int)gap8_core_id(); i < NCORES * 2 * conv_k4(L) / 4; i += NCORES) ((uint32_t *)p.im2col)[i] = 0;
+    issue_x(L, &cur, p.x[0], p.x2[0]);
+    if (L->wsize) issue_w(L, cur.ct, cur.tc, p.w[0], p.kl[0]);
+    dory_dma_barrier(id);
+    gap8_team_barrier();
+    for (int i = 0; i < n; ++i) {
+        const int slot = i & 1;
+        int nwslot = wslot;
+        if (i + 1 < n) {
+            tile_at(L, i + 1, &next);
+            issue_x(L, &next, p.x[slot ^ 1], p.x2[slot ^ 1]);
+            if (L->wsize && next.ct != cur.ct) {
+                nwslot = wslot ^ 1;
+                issue_w(L, next.ct, next.tc, p.w[nwslot], p.kl[nwslot]);
+            }
+        }
+        run_kernel(L, &cur, &p, slot, wslot); /* ends with a team barrier */
+        dory_dma_barrier(id);                 /* tile i+1 in, tile i-1 out */
+        issue_y(L, &cur, p.y[slot]);
+        gap8_team_barrier();
+        cur = next;
+        wslot = nwslot;
+    }
+    dory_dma_barrier(id);
+    dory_dma_free(id);
+    gap8_team_barrier();
+}
+
+/* Adds this core's checksum partial of out (nrows x row_bytes, dense) to checks[layer]. */
+static void checksum_add(int layer, const uint8_t *out, int nrows, int row_bytes)
+{
+    partial[gap8_core_id()] = checksum_rows(out, nrows, row_bytes, row_bytes, 0, (uint32_t)row_bytes);
     gap8_team_barrier();
     if (gap8_core_id() == 0) {
         uint32_t s = 0;
         for (int c = 0; c < NCORES; ++c) s += partial[c];
-        checks[layer] += s;
+        checks[layer] = s;
     }
     gap8_team_barrier();
 }
 
-typedef struct {
-    int layer;
-    const uint8_t *in;
-    int h, w, cin;
-    uint8_t *out;
-    int cout, k, stride, pad;
-    uint32_t w_off, kappa_off, lambda_off;
-    int th, tw, tc; /* output tile */
-    int fuse_pool;  /* layer 0: pool each tile into out (layer 1) */
-} conv_layer_t;
-
-static inline int min_i(int a, int b) { return a < b ? a : b; }
-static inline int max_i(int a, int b) { return a > b ? a : b; }
-
-static void run_conv(const conv_layer_t *L)
+/* The layer after i that has weights, or -1. */
+static int next_weighted(int i)
 {
-    const int ho = (L->h + 2 * L->pad - L->k) / L->stride + 1, wo = (L->w + 2 * L->pad - L->k) / L->stride + 1;
-    const int k4 = (L->k * L->k * L->cin + 3) & ~3;
-    /* L1 layout: x | w | kappa | lambda | y | pool | im2col. */
-    const int x_max = (((L->th - 1) * L->stride + L->k) * ((L->tw - 1) * L->stride + L->k) * L->cin + 7) & ~7;
-    uint8_t *x = l1;
-    int8_t *w = (int8_t *)(x + x_max);
-    int64_t *kappa = (int64_t *)(w + L->tc * k4), *lambda = kappa + L->tc;
-    uint8_t *y = (uint8_t *)(lambda + L->tc);
-    uint8_t *pool = y + ((L->th * L->tw * L->tc + 7) & ~7);
-    uint8_t *im2col = pool + (L->fuse_pool ? ((L->th / 2) * (L->tw / 2) * L->tc + 7) & ~7 : 0);
-    if (im2col + NCORES * 2 * k4 > l1 + L1_ARENA) {
-        if (gap8_core_id() == 0) printf("layer %d: L1 tiles do not fit\n", L->layer);
-        return;
-    }
-    /* The K padding of the im2col columns stays zero. */
-    for (int i = (int)gap8_core_id(); i < NCORES * 2 * k4 / 4; i += NCORES) ((uint32_t *)im2col)[i] = 0;
-    gap8_team_barrier();
-
-    perf_begin(L->layer);
-    for (int ct = 0; ct < L->cout; ct += L->tc) {
-        copy_words_parallel(w, dronet_weights + L->w_off + ct * k4, L->tc * k4);
-        copy_words_parallel(kappa, dronet_weights + L->kappa_off + ct * 8, L->tc * 8);
-        copy_words_parallel(lambda, dronet_weights + L->lambda_off + ct * 8, L->tc * 8);
-        for (int oy0 = 0; oy0 < ho; oy0 += L->th) {
-            for (int ox0 = 0; ox0 < wo; ox0 += L->tw) {
-                const int h = min_i(L->th, ho - oy0), wd = min_i(L->tw, wo - ox0);
-                const int iy0 = oy0 * L->stride - L->pad, iy1 = (oy0 + h - 1) * L->stride - L->pad + L->k;
-                const int ix0 = ox0 * L->stride - L->pad, ix1 = (ox0 + wd - 1) * L->stride - L->pad + L->k;
-                const int ry0 = max_i(0, iy0), ry1 = min_i(L->h, iy1), rx0 = max_i(0, ix0), rx1 = min_i(L->w, ix1);
-                copy_rows_parallel(x, (rx1 - rx0) * L->cin, L->in + (ry0 * L->w + rx0) * L->cin, L->w * L->cin,
-                                   ry1 - ry0, (rx1 - rx0) * L->cin);
-                gap8_team_barrier();
-                conv_tile_t t = {x, ry1 - ry0, rx1 - rx0, L->cin, ry0 - iy0, iy1 - ry1, rx0 - ix0, ix1 - rx1,
-                                 w, L->k, L->stride, k4, L->tc, kappa, lambda, DRONET_REQ_SHIFT, y, h, wd, im2col};
-                conv_ho_parallel(&t);
-                if (L->fuse_pool) {
-                    perf_end(L->layer);
-                    checksum_add(L->layer, y, h, wd * L->tc, wd * L->tc, (uint32_t)((oy0 * wo + ox0) * L->cout),
-                                 (uint32_t)(wo * L->cout));
-                    perf_begin(1);
-                    maxpool2_parallel(y, h, wd, L->tc, pool);
-                    const int pw = wo / 2;
-                    copy_rows_parallel(L->out + ((oy0 / 2) * pw + ox0 / 2) * L->cout, pw * L->cout, pool,
-                                       (wd / 2) * L->tc, h / 2, (wd / 2) * L->tc);
-                    gap8_team_barrier();
-                    perf_end(1);
-                    perf_begin(L->layer);
-                } else {
-                    for (int r = 0; r < h; ++r)
-                        copy_rows_parallel(L->out + ((oy0 + r) * wo + ox0) * L->cout + ct, L->cout,
-                                           y + r * wd * L->tc, L->tc, wd, L->tc);
-                    gap8_team_barrier();
-                }
-            }
-        }
-    }
-    perf_end(L->layer);
-    if (L->fuse_pool)
-        checksum_add(1, L->out, ho / 2, wo / 2 * L->cout, wo / 2 * L->cout, 0, (uint32_t)(wo / 2 * L->cout));
-    else
-        checksum_add(L->layer, L->out, ho, wo * L->cout, wo * L->cout, 0, (uint32_t)(wo * L->cout));
+    for (int j = i + 1; j < NLAYERS; ++j)
+        if (layers[j].wsize) return j;
+    return -1;
 }
-
-/* out = a + b as the graph's adds, in row tiles of th rows (L1: a | b | out). */
-static void run_add(int layer, const uint8_t *a, const uint8_t *b, uint8_t *out, int h, int w, int c, int th)
-{
-    const int rb = w * c, tile = ((th * rb) + 7) & ~7;
-    uint8_t *la = l1, *lb = l1 + tile, *lo = l1 + 2 * tile;
-    perf_begin(layer);
-    for (int y0 = 0; y0 < h; y0 += th) {
-        const int n = min_i(th, h - y0) * rb;
-        copy_words_parallel(la, a + y0 * rb, n);
-        copy_words_parallel(lb, b + y0 * rb, n);
-        gap8_team_barrier();
-        add_parallel(la, lb, lo, n, DRONET_ADD_MUL1, DRONET_ADD_MUL2, DRONET_ADD_SHIFT);
-        copy_words_parallel(out + y0 * rb, lo, n);
-        gap8_team_barrier();
-    }
-    perf_end(layer);
-    checksum_add(layer, out, h, rb, rb, 0, (uint32_t)rb);
-}
-
-static void run_linear(const uint8_t *in)
-{
-    uint8_t *x = l1;
-    int8_t *w = (int8_t *)(l1 + 6272);
-    static int32_t out_l1[2] GAP8_L1_BSS;
-    perf_begin(14);
-    copy_words_parallel(x, in, 6272);
-    copy_words_parallel(w, dronet_weights + DRONET_L14_W, 2 * 6272);
-    gap8_team_barrier();
-    linear_out32_parallel(x, w, 6272, 2, out_l1);
-    perf_end(14);
-    if (gap8_core_id() == 0) {
-        fc_out[0] = out_l1[0];
-        fc_out[1] = out_l1[1];
-        uint32_t s = 0;
-        for (uint32_t i = 0; i < 2; ++i) s += (uint32_t)out_l1[i] * ((i * 2654435761u) | 1u);
-        checks[14] = s;
-    }
-    gap8_team_barrier();
-}
-
-/* Activation buffers in l2_act (byte offsets). */
-#define A_L1 0
-#define A_L2 80000
-#define A_L4 100000
-#define A_L3 0
-#define A_L5 20000
-#define A_L6 40000
-#define A_L8 50816
-#define A_L7 61632
-#define A_L9 72448
-#define A_L10 0
-#define A_L12 6272
-#define A_L11 12544
-#define A_L13 18816
 
 static void network(void *arg)
 {
     (void)arg;
-    uint8_t *m = l2_act;
-    const conv_layer_t convs[] = {
-        {0, input_pixels, 200, 200, 1, m + A_L1, 32, 5, 2, 2, DRONET_L0_W, DRONET_L0_KAPPA, DRONET_L0_LAMBDA, 16, 28, 32, 1},
-        {2, m + A_L1, 50, 50, 32, m + A_L2, 32, 3, 2, 1, DRONET_L2_W, DRONET_L2_KAPPA, DRONET_L2_LAMBDA, 8, 4, 32, 0},
-        {4, m + A_L1, 50, 50, 32, m + A_L4, 32, 1, 2, 0, DRONET_L4_W, DRONET_L4_KAPPA, DRONET_L4_LAMBDA, 8, 14, 32, 0},
-        {3, m + A_L2, 25, 25, 32, m + A_L3, 32, 3, 1, 1, DRONET_L3_W, DRONET_L3_KAPPA, DRONET_L3_LAMBDA, 8, 10, 32, 0},
-        {6, m + A_L5, 25, 25, 32, m + A_L6, 64, 3, 2, 1, DRONET_L6_W, DRONET_L6_KAPPA, DRONET_L6_LAMBDA, 8, 4, 32, 0},
-        {8, m + A_L5, 25, 25, 32, m + A_L8, 64, 1, 2, 0, DRONET_L8_W, DRONET_L8_KAPPA, DRONET_L8_LAMBDA, 13, 13, 64, 0},
-        {7, m + A_L6, 13, 13, 64, m + A_L7, 64, 3, 1, 1, DRONET_L7_W, DRONET_L7_KAPPA, DRONET_L7_LAMBDA, 8, 4, 16, 0},
-        {10, m + A_L9, 13, 13, 64, m + A_L10, 128, 3, 2, 1, DRONET_L10_W, DRONET_L10_KAPPA, DRONET_L10_LAMBDA, 7, 4, 8, 0},
-        {12, m + A_L9, 13, 13, 64, m + A_L12, 128, 1, 2, 0, DRONET_L12_W, DRONET_L12_KAPPA, DRONET_L12_LAMBDA, 7, 7, 128, 0},
-        {11, m + A_L10, 7, 7, 128, m + A_L11, 128, 3, 1, 1, DRONET_L11_W, DRONET_L11_KAPPA, DRONET_L11_LAMBDA, 7, 2, 4, 0},
-    };
-    run_conv(&convs[0]);                                          /* layers 0 + 1 */
-    run_conv(&convs[1]);                                          /* 2 */
-    run_conv(&convs[2]);                                          /* 4 */
-    run_conv(&convs[3]);                                          /* 3 */
-    run_add(5, m + A_L3, m + A_L4, m + A_L5, 25, 25, 32, 13);     /* 5 */
-    run_conv(&convs[4]);                                          /* 6 */
-    run_conv(&convs[5]);                                          /* 8 */
-    run_conv(&convs[6]);                                          /* 7 */
-    run_add(9, m + A_L7, m + A_L8, m + A_L9, 13, 13, 64, 13);     /* 9 */
-    run_conv(&convs[7]);                                          /* 10 */
-    run_conv(&convs[8]);                                          /* 12 */
-    run_conv(&convs[9]);                                          /* 11 */
-    run_add(13, m + A_L11, m + A_L12, m + A_L13, 7, 7, 128, 7);   /* 13 */
-    run_linear(m + A_L13);                                        /* 14 */
+    const int core = (int)gap8_core_id();
+    /* Layer 0's weights before the network starts (DORY's network_run does the same). */
+    if (core == 0) {
+        dory_l3_read(L3_ADDR(dronet_weights_l3) + layers[0].wsrc, l2 + layers[0].wbuf, layers[0].wsize);
+        dory_l3_wait();
+    }
+    for (int i = 0; i < NLAYERS; ++i) {
+        const layer_t *L = &layers[i];
+        gap8_team_barrier();
+        if (core == 0) {
+            gap8_region_begin(L->name, L->macs);
+            gap8_perf_reset();
+            gap8_perf_start();
+            if (L->wsize) {
+                /* This layer's weights (queued during the previous one) in; the next layer's out. */
+                dory_l3_wait();
+                const int j = next_weighted(i);
+                if (j >= 0) dory_l3_read(L3_ADDR(dronet_weights_l3) + layers[j].wsrc, l2 + layers[j].wbuf, layers[j].wsize);
+            }
+        }
+        gap8_team_barrier();
+        run_layer(L);
+        if (core == 0) {
+            gap8_perf_stop();
+            cycles[i] = gap8_perf_read(GAP8_PERF_CYCLES);
+            instrs[i] = gap8_perf_read(GAP8_PERF_INSTR);
+            tcdm_cont[i] = gap8_perf_read(GAP8_PERF_TCDM_CONT);
+            gap8_region_end(L->name);
+        }
+        if (L->kind == LINEAR) {
+            if (core == 0) {
+                const int32_t *o = (const int32_t *)(l2 + L->out);
+                uint32_t s = 0;
+                for (uint32_t k = 0; k < 2; ++k) s += (uint32_t)o[k] * ((k * 2654435761u) | 1u);
+                fc_out[0] = o[0], fc_out[1] = o[1];
+                checks[i] = s;
+            }
+            gap8_team_barrier();
+        } else {
+            checksum_add(i, l2 + L->out, out_h(L), out_w(L) * L->cout);
+        }
+    }
 }
 
 static int cluster_main(void *arg)
@@ -267,25 +362,38 @@ static int cluster_main(void *arg)
     return 0;
 }
 
-/* The pixels of a binary 200x200 PGM (P5, maxval 255, '#' comments allowed), or 0. */
-static const uint8_t *pgm_pixels(const uint8_t *p, const uint8_t *end)
+/* Parses a binary 200x200 PGM header (P5, maxval 255, '#' comments allowed) in hdr[0..n): the
+ * offset of the pixels, or -1. */
+static int pgm_header(const uint8_t *p, int n)
 {
-    int field = 0, vals[3] = {0, 0, 0};
-    if (end - p < 2 || p[0] != 'P' || p[1] != '5') return 0;
-    p += 2;
-    while (field < 3 && p < end) {
-        if (*p == '#') {
-            while (p < end && *p != '\n') ++p;
-        } else if (*p >= '0' && *p <= '9') {
-            while (p < end && *p >= '0' && *p <= '9') vals[field] = vals[field] * 10 + (*p++ - '0');
+    int i = 2, field = 0, vals[3] = {0, 0, 0};
+    if (n < 2 || p[0] != 'P' || p[1] != '5') return -1;
+    while (field < 3 && i < n) {
+        if (p[i] == '#') {
+            while (i < n && p[i] != '\n') ++i;
+        } else if (p[i] >= '0' && p[i] <= '9') {
+            while (i < n && p[i] >= '0' && p[i] <= '9') vals[field] = vals[field] * 10 + (p[i++] - '0');
             ++field;
             continue;
         }
-        ++p;
+        ++i;
     }
-    ++p; /* the single whitespace after maxval */
-    if (field != 3 || vals[0] != 200 || vals[1] != 200 || vals[2] != 255 || end - p < 40000) return 0;
-    return p;
+    ++i; /* the single whitespace after maxval */
+    if (field != 3 || vals[0] != 200 || vals[1] != 200 || vals[2] != 255 || i > n) return -1;
+    return i;
+}
+
+/* Reads a PGM at L3 address l3 into the layer-0 input buffer: 0 on success. */
+static int load_input(uint32_t l3)
+{
+    static uint8_t hdr[256] __attribute__((aligned(4)));
+    gap8_hyper_read(l3, hdr, sizeof hdr);
+    gap8_hyper_wait();
+    int off = pgm_header(hdr, sizeof hdr);
+    if (off < 0) return -1;
+    gap8_hyper_read(l3 + (uint32_t)off, l2 + layers[0].in, 200 * 200);
+    gap8_hyper_wait();
+    return 0;
 }
 
 static void fixed2(char *buf, uint64_t num, uint64_t den)
@@ -294,28 +402,47 @@ static void fixed2(char *buf, uint64_t num, uint64_t den)
     sprintf(buf, "%lu.%02lu", (unsigned long)(v / 100), (unsigned long)(v % 100));
 }
 
+/* The graph's Sigmoid of an int32 (model_int.onnx applies it to the raw MatMul output), in
+ * millionths, rounded: 1e6 / (1 + e^-x), e^-x by squaring e^-1 (double, soft-float on the FC). */
+static uint32_t sigmoid_millionths(int32_t x)
+{
+    if (x > 40) return 1000000u;
+    if (x < -40) return 0u;
+    double e = 1.0, b = x >= 0 ? 0.36787944117144233 : 2.718281828459045;
+    for (uint32_t m = (uint32_t)(x >= 0 ? x : -x); m; m >>= 1, b *= b)
+        if (m & 1u) e *= b;
+    return (uint32_t)(1e6 / (1.0 + e) + 0.5);
+}
+
 int main(void)
 {
-    input_pixels = pgm_pixels(dronet_input_pgm, dronet_input_pgm_end);
-    if (!input_pixels) {
-        printf("dronet: the input is not a 200x200 8-bit binary PGM\n");
-        return 2;
+    gap8_udma_enable(GAP8_UDMA_ID_HYPER);
+    const char *source = "flash (--flash)";
+    if (load_input(GAP8_HYPER_FLASH_BASE) != 0) {
+        source = "built-in";
+        if (load_input(L3_ADDR(dronet_input_l3)) != 0) {
+            printf("dronet: the built-in input is not a 200x200 8-bit binary PGM\n");
+            return 2;
+        }
     }
+    printf("input: %s\n", source);
     gap8_cluster_start(NCORES);
     gap8_cluster_call(cluster_main, 0);
 
     for (int i = 0; i < NLAYERS; ++i) printf("layer %2d checksum 0x%08lx\n", i, (unsigned long)checks[i]);
     printf("output steering %ld collision %ld\n", (long)fc_out[0], (long)fc_out[1]);
+    const uint32_t p = sigmoid_millionths(fc_out[1]);
+    printf("collision probability %lu.%06lu\n", (unsigned long)(p / 1000000u), (unsigned long)(p % 1000000u));
 
     uint64_t total = 0, macs = 0;
-    for (int i = 0; i < NLAYERS; ++i) total += cycles[i], macs += layer_macs[i];
+    for (int i = 0; i < NLAYERS; ++i) total += cycles[i], macs += layers[i].macs;
     char a[24], b[24];
     printf("\n%-3s %-14s %10s %10s %9s %7s %10s %9s\n", "#", "layer", "MACs", "cycles", "MAC/cyc", "share%", "instr(c0)",
            "TCDMcont");
     for (int i = 0; i < NLAYERS; ++i) {
-        fixed2(a, layer_macs[i], cycles[i]);
+        fixed2(a, layers[i].macs, cycles[i]);
         fixed2(b, (uint64_t)cycles[i] * 100, total);
-        printf("%-3d %-14s %10lu %10lu %9s %7s %10lu %9lu\n", i, layer_names[i], (unsigned long)layer_macs[i],
+        printf("%-3d %-14s %10lu %10lu %9s %7s %10lu %9lu\n", i, layers[i].name, (unsigned long)layers[i].macs,
                (unsigned long)cycles[i], a, b, (unsigned long)instrs[i], (unsigned long)tcdm_cont[i]);
     }
     fixed2(a, macs, total);

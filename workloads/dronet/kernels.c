@@ -31,24 +31,6 @@ static inline void zero_words(uint32_t *dst, uint32_t nwords)
     for (uint32_t i = 0; i < nwords; ++i) dst[i] = 0;
 }
 
-void copy_rows_parallel(uint8_t *dst, int dst_stride, const uint8_t *src, int src_stride, int nrows, int row_bytes)
-{
-    int words = ((row_bytes | dst_stride | src_stride | (int)(uintptr_t)dst | (int)(uintptr_t)src) & 3) == 0;
-    for (int r = (int)gap8_core_id(); r < nrows; r += NCORES) {
-        if (words)
-            copy_words((uint32_t *)(dst + r * dst_stride), (const uint32_t *)(src + r * src_stride), (uint32_t)row_bytes / 4);
-        else
-            copy_bytes(dst + r * dst_stride, src + r * src_stride, row_bytes);
-    }
-}
-
-void copy_words_parallel(void *dst, const void *src, int n)
-{
-    int nw = n / 4, chunk = (nw + NCORES - 1) / NCORES, c = (int)gap8_core_id();
-    int start = c * chunk, end = start + chunk > nw ? nw : start + chunk;
-    if (start < end) copy_words((uint32_t *)dst + start, (const uint32_t *)src + start, (uint32_t)(end - start));
-}
-
 /* One output channel quadruple x two pixels: 8 accumulators over k4/4 words. */
 #define MATMUL_4X2(a0, a1, w0, w1, w2, w3, n, s)                                                         \
     __asm__ volatile(XP_HWLOOP_BEGIN XP_LP_SETUP(0, "%[nn]", "1f")                                       \
@@ -165,16 +147,30 @@ void maxpool2_parallel(const uint8_t *in, int h, int w, int c, uint8_t *out)
     const int oh = h / 2, ow = w / 2, cw = c / 4;
     const int chunk = (oh + NCORES - 1) / NCORES, core = (int)gap8_core_id();
     const int r0 = core * chunk, r1 = r0 + chunk > oh ? oh : r0 + chunk;
-    for (int y = r0; y < r1; ++y) {
-        const uint32_t *a = (const uint32_t *)(in + (2 * y) * w * c);
-        const uint32_t *b = (const uint32_t *)(in + (2 * y + 1) * w * c);
-        uint32_t *o = (uint32_t *)(out + y * ow * c);
-        for (int x = 0; x < ow; ++x, a += 2 * cw, b += 2 * cw, o += cw)
-            for (int i = 0; i < cw; ++i) {
-                v4u m = __builtin_pulp_maxu4(a[i], a[cw + i]);
-                m = __builtin_pulp_maxu4(m, b[i]);
-                o[i] = (uint32_t)__builtin_pulp_maxu4(m, b[cw + i]);
-            }
+    if ((c & 3) == 0) {
+        for (int y = r0; y < r1; ++y) {
+            const uint32_t *a = (const uint32_t *)(in + (2 * y) * w * c);
+            const uint32_t *b = (const uint32_t *)(in + (2 * y + 1) * w * c);
+            uint32_t *o = (uint32_t *)(out + y * ow * c);
+            for (int x = 0; x < ow; ++x, a += 2 * cw, b += 2 * cw, o += cw)
+                for (int i = 0; i < cw; ++i) {
+                    v4u m = __builtin_pulp_maxu4(a[i], a[cw + i]);
+                    m = __builtin_pulp_maxu4(m, b[i]);
+                    o[i] = (uint32_t)__builtin_pulp_maxu4(m, b[cw + i]);
+                }
+        }
+    } else {
+        /* Channel tiles that are not a multiple of 4 (layer 1's 31 + 1): byte compares. */
+        for (int y = r0; y < r1; ++y) {
+            const uint8_t *a = in + (2 * y) * w * c, *b = a + w * c;
+            uint8_t *o = out + y * ow * c;
+            for (int x = 0; x < ow; ++x, a += 2 * c, b += 2 * c, o += c)
+                for (int i = 0; i < c; ++i) {
+                    uint8_t m = a[i] > a[c + i] ? a[i] : a[c + i];
+                    m = m > b[i] ? m : b[i];
+                    o[i] = m > b[c + i] ? m : b[c + i];
+                }
+        }
     }
     gap8_team_barrier();
 }

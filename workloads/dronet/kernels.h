@@ -26,18 +26,14 @@ typedef struct {
 } conv_tile_t;
 
 void conv_ho_parallel(const conv_tile_t *t);
-/* 2x2/2 max pool of an L1 tile (h x w x c, c % 4 == 0) into out (h/2 x w/2 x c). */
+/* 2x2/2 max pool of an L1 tile (h x w x c) into out (h/2 x w/2 x c): pv.maxu.b on words when
+ * c % 4 == 0, byte compares otherwise. */
 void maxpool2_parallel(const uint8_t *in, int h, int w, int c, uint8_t *out);
 /* out = clip_u8((a * m1 + b * m2) >> shift), n bytes. */
 void add_parallel(const uint8_t *a, const uint8_t *b, uint8_t *out, int n, int m1, int m2, int shift);
 /* out[o] = sum_i x[i] * w[o][i] (int32), n % 4 == 0; output neurons split across cores. */
 void linear_out32_parallel(const uint8_t *x, const int8_t *w, int n, int nout, int32_t *out);
 
-/* Tile moves (the cluster cores do them; a DMA version replaces these two). Rows split across
- * cores; no barrier at the end (the caller places it). */
-void copy_rows_parallel(uint8_t *dst, int dst_stride, const uint8_t *src, int src_stride, int nrows, int row_bytes);
-/* 1-D copy, words split across cores (n % 4 == 0, both aligned). */
-void copy_words_parallel(void *dst, const void *src, int n);
 
 /* Order-independent checksum, summed per core: sum of v * ((idx * 2654435761) | 1). */
 uint32_t checksum_rows(const uint8_t *p, int nrows, int row_bytes, int src_stride, uint32_t idx0, uint32_t idx_stride);
