@@ -32,7 +32,10 @@ if(GAP8SIM_BUILD_TESTS AND GAP8SIM_HAVE_WORKLOADS)
               -DREF=$<TARGET_FILE:dronet_ref> -DWEIGHTS=${DRONET_DIR}/generated/dronet_weights.bin
               -DINPUT=${input} ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dronet_test.cmake)
   endfunction()
-  dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int)
+  # The golden run also checks the PULP-Dronet cycle budget (traces/dronet_budget.json: every
+  # layer's profiler region and the total, 3% over the measured cycles fails).
+  dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int
+                  -DBUDGET=${CMAKE_SOURCE_DIR}/traces/dronet_budget.json)
   # The nine real frames, given at run time in the HyperFlash (gap8sim --flash).
   foreach(f RANGE 1 9)
     dronet_sim_test(gap8_frame${f} dronet.elf ${DRONET_DIR}/frames/frame_${f}.pgm -DFLASH=1)

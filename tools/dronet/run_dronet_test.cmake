@@ -1,8 +1,9 @@
 # Runs dronet.elf on gap8sim and dronet_ref on the same input; their checksum lines (15 layers) and
 # output line must be equal. With GOLDEN, dronet_ref also checks every layer against the golden files.
 # With FLASH, the input is given to gap8sim in the HyperFlash (--flash INPUT); without, the ELF's
-# built-in input must be INPUT.
-#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] [-DFLASH=1] -P ...
+# built-in input must be INPUT. With BUDGET, the run is also checked against that cycle-budget file
+# (every layer region must be entered and within its budget: gap8sim exits 75 or 65 otherwise).
+#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] [-DFLASH=1] [-DBUDGET=f.json] -P ...
 set(ref_args ${WEIGHTS} ${INPUT})
 if(DEFINED GOLDEN)
   list(APPEND ref_args --golden ${GOLDEN})
@@ -14,6 +15,9 @@ endif()
 set(sim_args)
 if(DEFINED FLASH)
   set(sim_args --flash ${INPUT})
+endif()
+if(DEFINED BUDGET)
+  list(APPEND sim_args --budget ${BUDGET})
 endif()
 execute_process(COMMAND ${SIM} ${sim_args} ${ELF} OUTPUT_VARIABLE sim_out ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc TIMEOUT 120)
 if(NOT sim_rc EQUAL 0)
