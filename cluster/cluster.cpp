@@ -60,7 +60,7 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
   dma_.set_backpressure(
       [this](unsigned ch) {
         if (ch < cores())
-          cores_[ch]->block();
+          cores_[ch]->block(&sim::CoreStats::dma_wait);  // a full DMA queue
         else if (fc_dma_block_)
           fc_dma_block_();
         else

@@ -110,7 +110,10 @@ uint32_t EventUnit::wait_read(unsigned c, Wait kind, uint32_t offset) {
   }
   r.wait = kind;
   blocked_on_[c] = offset;
-  cores_[c]->block();
+  // A wait on the DMA events alone (plp_dma_wait, DORY's mchan barrier) is counted as DMA wait.
+  constexpr uint32_t kDmaEvents = (1u << event::kDma0) | (1u << event::kDmaIrq);
+  bool dma = (kind == Wait::kEvent || kind == Wait::kEventClear) && r.mask != 0 && (r.mask & ~kDmaEvents) == 0;
+  cores_[c]->block(dma ? &sim::CoreStats::dma_wait : &sim::CoreStats::sleep);
   return 0;
 }
 

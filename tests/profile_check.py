@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Runs gap8sim on workloads/profile/prof_regions.elf with every profiler output and checks them:
-the JSON report against its schema (README.md "Profiling", version 1), the known cycle counts,
+the JSON report against its schema (README.md "Profiling", version 2), the known cycle counts,
 that each region's stall buckets add up to each core's cycles, the CSV header, and the timeline
 (trace-event JSON with the regions on the FC track).  usage: profile_check.py GAP8SIM ELF OUTDIR"""
 import json, os, subprocess, sys
@@ -16,7 +16,7 @@ def check(cond, what):
     if not cond: errors.append(what)
 
 BUCKETS = ["exec", "load_use", "branch", "jump", "multicycle", "misaligned", "tcdm_conflict",
-           "icache_miss", "memory", "event_wait", "sleep"]
+           "icache_miss", "memory", "event_wait", "dma_wait", "sleep"]
 def typed(obj, fields, where):
     for k, t in fields.items():
         check(k in obj, f"{where}: missing '{k}'")
@@ -28,7 +28,7 @@ def stalls(s, where):
 r = json.load(open(rj))
 typed(r, {"schema": str, "version": int, "gap8sim_version": str, "program": str, "configuration": dict,
           "total": dict, "cores": list, "regions": list, "functions": list, "warnings": list}, "report")
-check(r["schema"] == "gap8sim-profile" and r["version"] == 1, "schema/version")
+check(r["schema"] == "gap8sim-profile" and r["version"] == 2, "schema/version")
 typed(r["configuration"], {"fc_mhz": (int, float), "cl_mhz": (int, float), "fc_icache": dict, "cluster_icache": dict,
                            "timing": dict, "latency": dict}, "configuration")
 typed(r["total"], {"cluster_cycles": int, "fc_cycles": int, "instructions": int, "macs": int,

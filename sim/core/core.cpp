@@ -360,6 +360,7 @@ void Core::wake(uint64_t cycle) {
   if (state_ != CoreState::kSleeping) return;
   state_ = CoreState::kRunning;
   sleep_until(cycle);
+  sleep_bucket_ = &CoreStats::sleep;
   if (wake_hook_) wake_hook_();
 }
 
@@ -381,7 +382,7 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
 
 void Core::sleep_until(uint64_t cycle) {
   if (cycle > hart_.cycle) {
-    stats_.sleep += cycle - hart_.cycle;
+    stats_.*sleep_bucket_ += cycle - hart_.cycle;
     hart_.cycle = cycle;
   }
 }

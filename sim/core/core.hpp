@@ -36,7 +36,8 @@ struct CoreStats {
   uint64_t multicycle = 0;      ///< mulh, div/rem, mul latency, mret, CSR, trap entry
   uint64_t misaligned = 0;      ///< extra accesses of misaligned loads/stores
   uint64_t memory = 0;          ///< latency of memories slower than one cycle (L2, peripherals)
-  uint64_t sleep = 0;           ///< cycles spent asleep (wfi, event wait)
+  uint64_t sleep = 0;           ///< cycles spent asleep (wfi, event and barrier waits)
+  uint64_t dma_wait = 0;        ///< asleep waiting for a DMA: an event wait on DMA events only, a full queue
   uint64_t tcdm_conflict = 0;   ///< cycles lost to TCDM bank conflicts (TCDM_CONT)
   uint64_t elw = 0;             ///< extra cycles of p.elw (not the sleep itself)
   uint64_t imiss = 0;           ///< cycles waiting for instruction-cache refills
@@ -47,7 +48,7 @@ struct CoreStats {
   uint64_t ext_load_cycles = 0, ext_store_cycles = 0;  ///< their extra cycles
 
   uint64_t cycles() const {
-    return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep +
+    return instructions + load_use + branch + jump + multicycle + misaligned + memory + sleep + dma_wait +
            tcdm_conflict + elw + imiss;
   }
 };
@@ -104,7 +105,13 @@ class Core {
 
   /// Called by a device during the current load (an event-unit wait that cannot complete): the
   /// load is undone, the core sleeps, and it replays the load when woken.
-  void block() { blocked_ = true; }
+  /// `bucket`: where the sleep until the wake-up is counted (CoreStats::sleep, or dma_wait).
+  void block(uint64_t CoreStats::*bucket = &CoreStats::sleep) {
+    blocked_ = true;
+    sleep_bucket_ = bucket;
+  }
+  /// The bucket the current (or next) sleep is counted in.
+  uint64_t CoreStats::*sleep_bucket() const { return sleep_bucket_; }
   /// Wakes a sleeping core so that it issues again at `cycle` (its clock jumps there; the gap is
   /// sleep). A core already running is not affected.
   void wake(uint64_t cycle);
@@ -171,6 +178,7 @@ class Core {
   uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
   bool redirect_unaligned_ = false;  ///< previous instruction jumped to a 2-byte aligned target
   bool blocked_ = false;             ///< set by block() during the current instruction
+  uint64_t CoreStats::*sleep_bucket_ = &CoreStats::sleep;
   bool refund_ = false;              ///< set by refund_store() during the current store
 };
 

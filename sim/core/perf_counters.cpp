@@ -7,7 +7,7 @@ namespace gap8::sim {
 uint64_t PerfCounters::event_total(unsigned e) const {
   const CoreStats& s = core_.stats();
   switch (e) {
-    case pcer::kCycles: return s.cycles() - s.sleep;  // the counter's clock is gated while asleep
+    case pcer::kCycles: return s.cycles() - s.sleep - s.dma_wait;  // the clock is gated while asleep
     case pcer::kInstr: return s.instructions;
     case pcer::kLdStall: return s.load_use;
     case pcer::kJmpStall: return s.jump + s.branch;

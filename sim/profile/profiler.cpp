@@ -12,7 +12,7 @@
 
 namespace gap8::profile {
 
-const std::array<BucketField, 11> kBuckets = {{
+const std::array<BucketField, 12> kBuckets = {{
     {"exec", &Breakdown::exec},
     {"load_use", &Breakdown::load_use},
     {"branch", &Breakdown::branch},
@@ -23,6 +23,7 @@ const std::array<BucketField, 11> kBuckets = {{
     {"icache_miss", &Breakdown::icache_miss},
     {"memory", &Breakdown::memory},
     {"event_wait", &Breakdown::event_wait},
+    {"dma_wait", &Breakdown::dma_wait},
     {"sleep", &Breakdown::sleep},
 }};
 
@@ -39,6 +40,7 @@ Breakdown Breakdown::of(const sim::CoreStats& s) {
   b.memory = s.memory;
   b.event_wait = s.elw;
   b.sleep = s.sleep;
+  b.dma_wait = s.dma_wait;
   b.loads = s.loads;
   b.stores = s.stores;
   return b;
@@ -95,7 +97,8 @@ std::vector<Breakdown> Profiler::snapshot(uint64_t t_ps) const {
     s[i] = Breakdown::of(c.stats());
     if (c.state() == sim::CoreState::kSleeping) {
       uint64_t t = t_ps / info_[i].period_ps;
-      if (t > c.cycle()) s[i].sleep += t - c.cycle();  // sleep not yet charged
+      if (t > c.cycle())  // sleep not yet charged, in the bucket it will be charged to
+        (c.sleep_bucket() == &sim::CoreStats::dma_wait ? s[i].dma_wait : s[i].sleep) += t - c.cycle();
     }
   }
   return s;
@@ -219,10 +222,10 @@ void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc
   CoreTrack& t = tracks_[idx];
   const sim::CoreStats& s = c.stats();
   uint64_t total = s.cycles();
-  if (options_.timeline && s.sleep != t.last_sleep) {
+  if (options_.timeline && s.sleep + s.dma_wait != t.last_sleep) {
     uint64_t issue = c.cycle() - cycles;
-    sleep_event(idx, issue - (s.sleep - t.last_sleep), issue);
-    t.last_sleep = s.sleep;
+    sleep_event(idx, issue - (s.sleep + s.dma_wait - t.last_sleep), issue);
+    t.last_sleep = s.sleep + s.dma_wait;
   }
   if (!options_.functions) return;
   const sim::Symbol* fn = function_at(t, pc);
@@ -263,9 +266,10 @@ void Profiler::finish() {
   for (size_t i = 0; i < cores_.size(); ++i) {
     CoreTrack& t = tracks_[i];
     uint64_t c = total_[i].cycles();
-    if (options_.timeline && total_[i].sleep > t.last_sleep && t.last_cycles + 0 <= c) {
+    const uint64_t asleep = total_[i].sleep + total_[i].dma_wait;
+    if (options_.timeline && asleep > t.last_sleep && t.last_cycles + 0 <= c) {
       uint64_t end = end_ps_ / info_[i].period_ps;
-      sleep_event(static_cast<int>(i), end - (total_[i].sleep - t.last_sleep), end);
+      sleep_event(static_cast<int>(i), end - (asleep - t.last_sleep), end);
     }
     if (options_.functions && t.started) {
       // Cycles after the last instruction (the final sleep) go to the function it was in.

@@ -38,16 +38,18 @@ namespace gap8::profile {
 
 /// A core's cycles by cause. exec (= instructions: one issue cycle each) plus the stall buckets
 /// add up to cycles(). Mapping from sim::CoreStats: misaligned, memory (L2 and peripheral
-/// latency), event_wait (p.elw overhead), sleep (wfi, event and barrier waits, DMA waits).
+/// latency), event_wait (p.elw overhead), dma_wait (asleep waiting for a DMA transfer: an event
+/// wait on the DMA events only, or a store held by a full DMA queue), sleep (wfi, other event and
+/// barrier waits).
 struct Breakdown {
   uint64_t exec = 0, load_use = 0, branch = 0, jump = 0, multicycle = 0, misaligned = 0,
-           tcdm_conflict = 0, icache_miss = 0, memory = 0, event_wait = 0, sleep = 0;
+           tcdm_conflict = 0, icache_miss = 0, memory = 0, event_wait = 0, dma_wait = 0, sleep = 0;
   uint64_t loads = 0, stores = 0;
 
   static Breakdown of(const sim::CoreStats& s);
   uint64_t cycles() const;
   uint64_t instructions() const { return exec; }
-  uint64_t active() const { return cycles() - sleep - event_wait; }
+  uint64_t active() const { return cycles() - sleep - dma_wait - event_wait; }
   Breakdown& operator+=(const Breakdown& o);
   Breakdown operator-(const Breakdown& o) const;
 };
@@ -57,7 +59,7 @@ struct BucketField {
   const char* name;
   uint64_t Breakdown::*field;
 };
-extern const std::array<BucketField, 11> kBuckets;
+extern const std::array<BucketField, 12> kBuckets;
 
 /// DMA bytes per direction. Hook for dma/: the DMA model provides a counter (set_dma_counters) and
 /// reports each transfer (dma_transfer) for the timeline.

@@ -111,7 +111,7 @@ Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResul
     o.set("core", p.cores()[c].name);
     o.set("cycles", b.cycles());
     o.set("instructions", b.exec);
-    o.set("ipc", ratio(b.exec, b.cycles() - b.sleep));
+    o.set("ipc", ratio(b.exec, b.cycles() - b.sleep - b.dma_wait));
     o.set("stalls", stalls_json(b));
     cores.push(std::move(o));
   }
@@ -143,7 +143,7 @@ Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResul
       x.set("core", p.cores()[c].name);
       x.set("cycles", b.cycles());
       x.set("instructions", b.exec);
-      x.set("ipc", ratio(b.exec, b.cycles() - b.sleep));
+      x.set("ipc", ratio(b.exec, b.cycles() - b.sleep - b.dma_wait));
       x.set("stalls", stalls_json(b));
       rc.push(std::move(x));
     }
@@ -216,7 +216,7 @@ std::string report_table(const Profiler& p, const soc::RunResult& run, unsigned 
     out += "--- gap8sim profile: regions (cycles on the marking core's clock; stalls in % of the region's core-cycles) ---\n";
     out += fmt::format("{:<24} {:>5} {:>12} {:>10} {:>7} {:>6} {:>5}", "region", "calls", "cycles", "MACs",
                        "MAC/cyc", "IPC", "imbal");
-    const char* heads[] = {"exec", "ld-use", "branch", "jump", "multi", "misal", "tcdm", "icache", "memory", "elw", "sleep"};
+    const char* heads[] = {"exec", "ld-use", "branch", "jump", "multi", "misal", "tcdm", "icache", "memory", "elw", "dma", "sleep"};
     for (const char* h : heads) out += fmt::format(" {:>6}", h);
     out += '\n';
     for (const RegionStats& r : p.regions()) {

@@ -10,7 +10,7 @@
 
 namespace gap8::profile {
 
-inline constexpr int kReportVersion = 1;
+inline constexpr int kReportVersion = 2;  // 2: stalls gained dma_wait
 
 /// The JSON report: program, gap8sim version, configuration, total, regions[], cores[],
 /// functions[] (when function attribution was on).

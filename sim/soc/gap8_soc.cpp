@@ -95,7 +95,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");
   auto cl_to_fc = [this](uint64_t cycle) { return ceil_div(cycle * cl_period_ps_, fc_period_ps_); };
   cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle) { fc_eu_.trigger(1, cluster::event::kDma0, cl_to_fc(cycle)); },
-                       [this] { fc_->block(); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
+                       [this] { fc_->block(&sim::CoreStats::dma_wait); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
 
   // The micro-DMA: SoC events reach the FC as event 27 (the SoC event generator reduced to one
   // line: every uDMA event is forwarded, no FIFO of event ids is modelled).

@@ -48,7 +48,8 @@ TEST(ProfileBudget, BadValuesNameTheirPlace) {
 TEST(ProfileBreakdown, BucketsAddUpToCoreCycles) {
   gap8::sim::CoreStats s;
   s.instructions = 10; s.load_use = 1; s.branch = 2; s.jump = 3; s.multicycle = 4; s.misaligned = 5;
-  s.memory = 6; s.sleep = 7; s.tcdm_conflict = 8; s.elw = 9; s.imiss = 11;
+  s.memory = 6; s.sleep = 7; s.tcdm_conflict = 8; s.elw = 9; s.imiss = 11; s.dma_wait = 12;
   EXPECT_EQ(Breakdown::of(s).cycles(), s.cycles());
-  EXPECT_EQ(kBuckets.size(), 11u);
+  EXPECT_EQ(Breakdown::of(s).dma_wait, 12u);
+  EXPECT_EQ(kBuckets.size(), 12u);
 }

@@ -35,7 +35,8 @@ if(GAP8SIM_BUILD_TESTS AND GAP8SIM_HAVE_WORKLOADS)
   # The golden run also checks the PULP-Dronet cycle budget (traces/dronet_budget.json: every
   # layer's profiler region and the total, 3% over the measured cycles fails).
   dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int
-                  -DBUDGET=${CMAKE_SOURCE_DIR}/traces/dronet_budget.json)
+                  -DBUDGET=${CMAKE_SOURCE_DIR}/traces/dronet_budget.json
+                  -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/dronet_golden_report.json)
   # The nine real frames, given at run time in the HyperFlash (gap8sim --flash).
   foreach(f RANGE 1 9)
     dronet_sim_test(gap8_frame${f} dronet.elf ${DRONET_DIR}/frames/frame_${f}.pgm -DFLASH=1)

@@ -3,7 +3,7 @@
 # With FLASH, the input is given to gap8sim in the HyperFlash (--flash INPUT); without, the ELF's
 # built-in input must be INPUT. With BUDGET, the run is also checked against that cycle-budget file
 # (every layer region must be entered and within its budget: gap8sim exits 75 or 65 otherwise).
-#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] [-DFLASH=1] [-DBUDGET=f.json] -P ...
+#   cmake -DSIM=gap8sim -DELF=dronet.elf -DREF=dronet_ref -DWEIGHTS=w.bin -DINPUT=in.pgm [-DGOLDEN=dir] [-DFLASH=1] [-DBUDGET=f.json -DREPORT=out.json] -P ...
 set(ref_args ${WEIGHTS} ${INPUT})
 if(DEFINED GOLDEN)
   list(APPEND ref_args --golden ${GOLDEN})
@@ -17,7 +17,7 @@ if(DEFINED FLASH)
   set(sim_args --flash ${INPUT})
 endif()
 if(DEFINED BUDGET)
-  list(APPEND sim_args --budget ${BUDGET})
+  list(APPEND sim_args --budget ${BUDGET} --report-json ${REPORT})
 endif()
 execute_process(COMMAND ${SIM} ${sim_args} ${ELF} OUTPUT_VARIABLE sim_out ERROR_VARIABLE sim_err RESULT_VARIABLE sim_rc TIMEOUT 120)
 if(NOT sim_rc EQUAL 0)
@@ -37,5 +37,29 @@ string(REGEX MATCHALL "(layer +[0-9]+ checksum 0x[0-9a-f]+|output steering [-0-9
 list(LENGTH want n)
 if(NOT n EQUAL 17 OR NOT "${got}" STREQUAL "${want}")
   message(FATAL_ERROR "GAP8 run differs from dronet_ref\n--- gap8sim ---\n${sim_out}\n--- dronet_ref ---\n${ref_out}")
+endif()
+# With BUDGET, the profile report must hold the 15 layer regions in order, each entered once by
+# the program's markers, and DMA waits (DORY's mchan barriers) in the stall split.
+if(DEFINED BUDGET)
+  file(READ ${REPORT} report)
+  string(JSON nreg LENGTH "${report}" regions)
+  set(names ConvBNRelu0 MaxPool1 ConvBNRelu2 ConvBNRelu3 ConvBNRelu4 AddRelu5 ConvBNRelu6 ConvBNRelu7
+            ConvBNRelu8 AddRelu9 ConvBNRelu10 ConvBNRelu11 ConvBNRelu12 AddRelu13 MatMul14_last)
+  if(NOT nreg EQUAL 15)
+    message(FATAL_ERROR "profile report: ${nreg} regions, want the 15 layers")
+  endif()
+  set(i 0)
+  foreach(want IN LISTS names)
+    string(JSON name GET "${report}" regions ${i} name)
+    string(JSON calls GET "${report}" regions ${i} calls)
+    if(NOT name STREQUAL want OR NOT calls EQUAL 1)
+      message(FATAL_ERROR "profile report: region ${i} is '${name}' (${calls} calls), want '${want}' once")
+    endif()
+    math(EXPR i "${i} + 1")
+  endforeach()
+  string(JSON dma_wait GET "${report}" total stalls dma_wait)
+  if(NOT dma_wait GREATER 0)
+    message(FATAL_ERROR "profile report: no DMA wait cycles in the stall split")
+  endif()
 endif()
 message(STATUS "${sim_out}")

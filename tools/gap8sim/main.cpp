@@ -51,12 +51,12 @@ bool write_file(const std::string& path, const std::string& text, const char* wh
 
 void print_core_row(const sim::Core& c) {
   const sim::CoreStats& s = c.stats();
-  uint64_t active = s.cycles() - s.sleep;
-  fmt::print("{:<5} {:>12} {:>12} {:>6.3f} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", c.name(),
+  uint64_t active = s.cycles() - s.sleep - s.dma_wait;
+  fmt::print("{:<5} {:>12} {:>12} {:>6.3f} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", c.name(),
              s.instructions, active,
              active ? static_cast<double>(s.instructions) / static_cast<double>(active) : 0.0,
              s.load_use, s.branch + s.jump, s.multicycle + s.misaligned, s.memory, s.imiss,
-             s.tcdm_conflict, s.elw, s.sleep);
+             s.tcdm_conflict, s.elw, s.dma_wait, s.sleep);
 }
 
 void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
@@ -72,9 +72,9 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
              r.simulated_us, cfg.fc_mhz, r.fc_cycles, cfg.cl_mhz, r.cluster_cycles);
   fmt::print("instructions     {} (FC {}, cluster {})\n", r.instructions, r.fc_instructions,
              r.cluster_instructions);
-  fmt::print("{:<5} {:>12} {:>12} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "core",
+  fmt::print("{:<5} {:>12} {:>12} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "core",
              "instr", "active cyc", "IPC", "load-use", "br/jump", "multicyc", "memory", "icache",
-             "tcdm", "elw", "asleep");
+             "tcdm", "elw", "dma wait", "asleep");
   print_core_row(soc.fc());
   for (unsigned c = 0; c < soc.cluster().cores(); ++c)
     if (soc.cluster().core(c).stats().instructions != 0) print_core_row(soc.cluster().core(c));
