@@ -21,14 +21,28 @@ static inline void copy_words(uint32_t *dst, const uint32_t *src, uint32_t nword
                      : "t0", "memory");
 }
 
-static inline void copy_bytes(uint8_t *dst, const uint8_t *src, int n)
+/* pulp_nn_im2col_u8_to_u8 / pulp_nn_zero_mem: n bytes as n/4 word moves (misaligned when the
+ * addresses are) in a hardware loop, then the n % 4 leftover bytes. */
+static inline void copy_any(uint8_t *dst, const uint8_t *src, int n)
 {
-    for (int i = 0; i < n; ++i) dst[i] = src[i];
+    copy_words((uint32_t *)dst, (const uint32_t *)src, (uint32_t)n >> 2);
+    for (int i = n & ~3; i < n; ++i) dst[i] = src[i];
 }
 
-static inline void zero_words(uint32_t *dst, uint32_t nwords)
+static inline void zero_any(uint8_t *dst, int n)
 {
-    for (uint32_t i = 0; i < nwords; ++i) dst[i] = 0;
+    const int nw = n >> 2;
+    if (nw) {
+        uint8_t *d = dst;
+        __asm__ volatile(XP_HWLOOP_BEGIN
+                         XP_LP_SETUP(0, "%[n]", "1f")
+                         "1: " XP_I_SW_PI("zero", "4", "%[d]")
+                         XP_HWLOOP_END
+                         : [d] "+r"(d)
+                         : [n] "r"(nw)
+                         : "memory");
+    }
+    for (int i = n & ~3; i < n; ++i) dst[i] = 0;
 }
 
 /* One output channel quadruple x two pixels: 8 accumulators over k4/4 words. */
@@ -59,31 +73,21 @@ static inline uint8_t bn_quant(int32_t acc, int64_t kappa, int64_t lambda, int s
 static void im2col_pixel(const conv_tile_t *t, int oy, int ox, uint8_t *col)
 {
     const int k = t->k, cin = t->cin, run = k * cin;
-    const int words = (cin & 3) == 0;
     for (int ky = 0; ky < k; ++ky, col += run) {
         int iy = oy * t->stride + ky - t->pt;
         if (iy < 0 || iy >= t->xh) {
-            if (words) zero_words((uint32_t *)col, (uint32_t)run / 4);
-            else for (int i = 0; i < run; ++i) col[i] = 0;
+            zero_any(col, run);
             continue;
         }
         int ix0 = ox * t->stride - t->pl;
         const uint8_t *src = t->x + (iy * t->xw + ix0) * cin;
         if (ix0 >= 0 && ix0 + k <= t->xw) {
-            if (words) copy_words((uint32_t *)col, (const uint32_t *)src, (uint32_t)run / 4);
-            else copy_bytes(col, src, run);
+            copy_any(col, src, run); /* the interior: one contiguous run per kernel row */
         } else {
             for (int kx = 0; kx < k; ++kx) {
                 int ix = ix0 + kx;
-                uint8_t *d = col + kx * cin;
-                if (ix < 0 || ix >= t->xw) {
-                    if (words) zero_words((uint32_t *)d, (uint32_t)cin / 4);
-                    else for (int i = 0; i < cin; ++i) d[i] = 0;
-                } else if (words) {
-                    copy_words((uint32_t *)d, (const uint32_t *)(src + kx * cin), (uint32_t)cin / 4);
-                } else {
-                    copy_bytes(d, src + kx * cin, cin);
-                }
+                if (ix < 0 || ix >= t->xw) zero_any(col + kx * cin, cin);
+                else copy_any(col + kx * cin, src + kx * cin, cin);
             }
         }
     }
@@ -142,35 +146,51 @@ void conv_ho_parallel(const conv_tile_t *t)
     gap8_team_barrier();
 }
 
-void maxpool2_parallel(const uint8_t *in, int h, int w, int c, uint8_t *out)
+/* pulp_nn_compare_and_replace_if_larger: base[i] = max(base[i], cmp[i]) over n bytes, four at a
+ * time with pv.maxu.b (word accesses, misaligned when the channel count is not a multiple of 4),
+ * then the n % 4 leftover bytes. */
+static inline void max_in_place(uint8_t *base, const uint8_t *cmp, int n)
 {
-    const int oh = h / 2, ow = w / 2, cw = c / 4;
-    const int chunk = (oh + NCORES - 1) / NCORES, core = (int)gap8_core_id();
-    const int r0 = core * chunk, r1 = r0 + chunk > oh ? oh : r0 + chunk;
-    if ((c & 3) == 0) {
-        for (int y = r0; y < r1; ++y) {
-            const uint32_t *a = (const uint32_t *)(in + (2 * y) * w * c);
-            const uint32_t *b = (const uint32_t *)(in + (2 * y + 1) * w * c);
-            uint32_t *o = (uint32_t *)(out + y * ow * c);
-            for (int x = 0; x < ow; ++x, a += 2 * cw, b += 2 * cw, o += cw)
-                for (int i = 0; i < cw; ++i) {
-                    v4u m = __builtin_pulp_maxu4(a[i], a[cw + i]);
-                    m = __builtin_pulp_maxu4(m, b[i]);
-                    o[i] = (uint32_t)__builtin_pulp_maxu4(m, b[cw + i]);
-                }
+    const int nw = n >> 2;
+    if (nw) {
+        uint8_t *b = base;
+        const uint8_t *c = cmp;
+        __asm__ volatile(XP_HWLOOP_BEGIN
+                         XP_LP_SETUP(0, "%[n]", "1f")
+                         XP_I_LW_PI("t0", "4", "%[c]")
+                         "lw t1, 0(%[b])\n"
+                         XP_I_MAXU_B("t1", "t1", "t0")
+                         "1: " XP_I_SW_PI("t1", "4", "%[b]")
+                         XP_HWLOOP_END
+                         : [b] "+r"(b), [c] "+r"(c)
+                         : [n] "r"(nw)
+                         : "t0", "t1", "memory");
+    }
+    for (int i = n & ~3; i < n; ++i)
+        if (base[i] < cmp[i]) base[i] = cmp[i];
+}
+
+void maxpool2_parallel(uint8_t *in, int h, int w, int c, uint8_t *out)
+{
+    const int core = (int)gap8_core_id(), ow = w / 2, oh = h / 2;
+    /* Pass 1, along x, in place: input rows split across the cores; pixel x of row y becomes the
+     * max of input pixels 2x and 2x+1. */
+    int chunk = (h + NCORES - 1) / NCORES, r0 = core * chunk, r1 = r0 + chunk > h ? h : r0 + chunk;
+    for (int y = r0; y < r1; ++y)
+        for (int x = 0; x < ow; ++x) {
+            uint8_t *target = in + (y * w + x) * c;
+            const uint8_t *win = in + (y * w + 2 * x) * c;
+            copy_any(target, win, c);
+            max_in_place(target, win + c, c);
         }
-    } else {
-        /* Channel tiles that are not a multiple of 4 (layer 1's 31 + 1): byte compares. */
-        for (int y = r0; y < r1; ++y) {
-            const uint8_t *a = in + (2 * y) * w * c, *b = a + w * c;
-            uint8_t *o = out + y * ow * c;
-            for (int x = 0; x < ow; ++x, a += 2 * c, b += 2 * c, o += c)
-                for (int i = 0; i < c; ++i) {
-                    uint8_t m = a[i] > a[c + i] ? a[i] : a[c + i];
-                    m = m > b[i] ? m : b[i];
-                    o[i] = m > b[c + i] ? m : b[c + i];
-                }
-        }
+    gap8_team_barrier();
+    /* Pass 2, along y: output rows split across the cores. */
+    chunk = (oh + NCORES - 1) / NCORES, r0 = core * chunk, r1 = r0 + chunk > oh ? oh : r0 + chunk;
+    for (int y = r0; y < r1; ++y) {
+        uint8_t *target = out + y * ow * c;
+        const uint8_t *row = in + (2 * y) * w * c;
+        copy_any(target, row, ow * c);
+        max_in_place(target, row + w * c, ow * c);
     }
     gap8_team_barrier();
 }

@@ -26,9 +26,10 @@ typedef struct {
 } conv_tile_t;
 
 void conv_ho_parallel(const conv_tile_t *t);
-/* 2x2/2 max pool of an L1 tile (h x w x c) into out (h/2 x w/2 x c): pv.maxu.b on words when
- * c % 4 == 0, byte compares otherwise. */
-void maxpool2_parallel(const uint8_t *in, int h, int w, int c, uint8_t *out);
+/* 2x2/2 max pool of an L1 tile (h x w x c) into out (h/2 x w/2 x c), as pulp_nn_maxpool: a pass
+ * along x in place in `in` (overwritten), a barrier, a pass along y into out; pv.maxu.b on words
+ * (misaligned when c % 4 != 0) plus a byte tail. */
+void maxpool2_parallel(uint8_t *in, int h, int w, int c, uint8_t *out);
 /* out = clip_u8((a * m1 + b * m2) >> shift), n bytes. */
 void add_parallel(const uint8_t *a, const uint8_t *b, uint8_t *out, int n, int m1, int m2, int shift);
 /* out[o] = sum_i x[i] * w[o][i] (int32), n % 4 == 0; output neurons split across cores. */
