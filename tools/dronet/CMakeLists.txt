@@ -37,6 +37,10 @@ if(GAP8SIM_BUILD_TESTS AND GAP8SIM_HAVE_WORKLOADS)
   dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int
                   -DBUDGET=${CMAKE_SOURCE_DIR}/traces/dronet_budget.json
                   -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/dronet_golden_report.json)
+  # Each kernel on small shapes against the reference's scalar kernels.
+  add_test(NAME dronet.kernels
+    COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> -DELF=${GAP8SIM_WORKLOADS_DIR}/dronet/dronet_kernel_tests.elf
+            -DREF=$<TARGET_FILE:dronet_ref> -P ${CMAKE_CURRENT_SOURCE_DIR}/run_kernel_test.cmake)
   # The nine real frames, given at run time in the HyperFlash (gap8sim --flash).
   foreach(f RANGE 1 9)
     dronet_sim_test(gap8_frame${f} dronet.elf ${DRONET_DIR}/frames/frame_${f}.pgm -DFLASH=1)

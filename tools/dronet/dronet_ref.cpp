@@ -4,6 +4,7 @@
 // layer, the checksum that the GAP8 program prints (the same line format), so the two can be diffed.
 //
 //   dronet_ref WEIGHTS.bin INPUT(.pgm|.txt) [--golden DIR] [--dump N]
+//   dronet_ref --kernel-tests    (the reference lines of workloads/dronet/kernel_tests.c)
 //
 // --golden DIR compares every layer with DIR/out_layerN.txt bit for bit (exit 1 on a difference).
 // --dump N prints layer N's values, one per line, in the golden files' format.
@@ -18,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dronet_model.h"
@@ -152,11 +154,85 @@ Tensor read_input(const std::string& path) {
   return t;
 }
 
+// --kernel-tests: the reference side of workloads/dronet/kernel_tests.c. The same cases on the same
+// generated data (a 32-bit LCG x = 1664525 x + 1013904223 seeded 12345 + 1000 * case, drawn in this
+// order: conv: x (HWC, top byte), weights cout x K int8 (top byte as int8, >> 1: [-64, 63]), kappa
+// 1024 + (x >> 18) per channel, lambda (int32)x >> 4 per channel; maxpool: x; add: a, b; linear: x,
+// then weights), computed with this file's scalar conv / maxpool2 / add / linear.
+uint32_t rng_state;
+uint32_t rng_next() { return rng_state = rng_state * 1664525u + 1013904223u; }
+int32_t gen_u8() { return static_cast<int32_t>(rng_next() >> 24); }
+int8_t gen_s8() { return static_cast<int8_t>(static_cast<int8_t>(rng_next() >> 24) >> 1); }
+
+template <typename T>
+void put(std::vector<uint8_t>& img, const T& v) {
+  const auto* b = reinterpret_cast<const uint8_t*>(&v);
+  img.insert(img.end(), b, b + sizeof v);
+}
+
+int kernel_tests() {
+  struct Conv { const char* name; int xh, xw, cin, pt, pb, pl, pr, k, s, cout; };
+  const Conv convs[] = {
+      {"conv_cin3_k3_tail3", 5, 6, 3, 1, 1, 1, 1, 3, 1, 8},  {"conv_cin1_k5_s2", 9, 9, 1, 2, 2, 2, 2, 5, 2, 4},
+      {"conv_1row_top_border", 2, 7, 32, 1, 0, 1, 1, 3, 2, 4}, {"conv_7rows_8cores", 7, 7, 8, 1, 1, 1, 1, 3, 1, 12},
+      {"conv_k1_s2_odd", 6, 5, 5, 0, 0, 0, 0, 1, 2, 4},      {"conv_corner_tile", 4, 5, 4, 1, 0, 1, 0, 3, 1, 4}};
+  struct Pool { const char* name; int h, w, c; };
+  const Pool pools[] = {{"maxpool_c31", 4, 6, 31}, {"maxpool_c1", 2, 2, 1}, {"maxpool_c8", 6, 4, 8},
+                        {"maxpool_16rows_c3", 16, 2, 3}};
+  uint32_t c = 0;
+  auto seed = [&] { rng_state = 12345u + 1000u * c; };
+  for (const Conv& t : convs) {
+    seed();
+    // The tile with its zero padding made explicit (pt/pb/pl/pr may differ), then a pad-0 conv.
+    Tensor in(t.xh + t.pt + t.pb, t.xw + t.pl + t.pr, t.cin);
+    for (int y = 0; y < t.xh; ++y)
+      for (int x = 0; x < t.xw; ++x)
+        for (int ch = 0; ch < t.cin; ++ch) in.at(y + t.pt, x + t.pl, ch) = gen_u8();
+    const int kk = t.k * t.k * t.cin, k4 = (kk + 3) / 4 * 4;
+    image.clear();
+    for (int co = 0; co < t.cout; ++co)
+      for (int j = 0; j < k4; ++j) image.push_back(static_cast<uint8_t>(j < kk ? gen_s8() : 0));
+    const uint32_t kappa_off = static_cast<uint32_t>(image.size());
+    for (int co = 0; co < t.cout; ++co) put(image, static_cast<int64_t>(1024 + (rng_next() >> 18)));
+    const uint32_t lambda_off = static_cast<uint32_t>(image.size());
+    for (int co = 0; co < t.cout; ++co) put(image, static_cast<int64_t>(static_cast<int32_t>(rng_next()) >> 4));
+    std::printf("kernel %s checksum 0x%08x\n", t.name, checksum(conv(in, t.cout, t.k, t.s, 0, 0, kappa_off, lambda_off)));
+    ++c;
+  }
+  for (const Pool& t : pools) {
+    seed();
+    Tensor in(t.h, t.w, t.c);
+    for (auto& v : in.v) v = gen_u8();
+    std::printf("kernel %s checksum 0x%08x\n", t.name, checksum(maxpool2(in)));
+    ++c;
+  }
+  for (int n : {100, 784}) {
+    seed();
+    Tensor a(1, 1, n), b(1, 1, n);
+    for (auto& v : a.v) v = gen_u8();
+    for (auto& v : b.v) v = gen_u8();
+    std::printf("kernel add_%d checksum 0x%08x\n", n, checksum(add(a, b, true)));
+    ++c;
+  }
+  for (auto [n, nout] : {std::pair{64, 2}, std::pair{36, 1}}) {
+    seed();
+    Tensor in(1, 1, n);
+    for (auto& v : in.v) v = gen_u8();
+    image.clear();
+    for (int j = 0; j < nout * n; ++j) image.push_back(static_cast<uint8_t>(gen_s8()));
+    std::printf("kernel linear_%dx%d checksum 0x%08x\n", n, nout, checksum(linear(in, nout, 0)));
+    ++c;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--kernel-tests") return kernel_tests();
   if (argc < 3) {
-    std::cerr << "usage: dronet_ref WEIGHTS.bin INPUT(.pgm|.txt) [--golden DIR] [--dump N]\n";
+    std::cerr << "usage: dronet_ref WEIGHTS.bin INPUT(.pgm|.txt) [--golden DIR] [--dump N]\n"
+                 "       dronet_ref --kernel-tests\n";
     return 64;
   }
   std::string golden;

@@ -12,3 +12,7 @@ target_compile_definitions(dronet PRIVATE
   DRONET_INPUT_FILE="${DRONET_INPUT}")
 set_source_files_properties(data.S TARGET_DIRECTORY dronet PROPERTIES
   OBJECT_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/generated/dronet_weights.bin;${DRONET_INPUT}")
+
+# The kernels on small shapes, compared with `dronet_ref --kernel-tests` (ctest dronet.kernels).
+gap8_program(dronet_kernel_tests kernel_tests.c kernels.c)
+target_include_directories(dronet_kernel_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/generated")
