@@ -85,7 +85,7 @@ static const layer_t layers[NLAYERS] = {
 };
 
 /* Results, written by cluster core 0, read by the FC. */
-static uint32_t cycles[NLAYERS], instrs[NLAYERS], tcdm_cont[NLAYERS], checks[NLAYERS];
+static uint32_t cycles[NLAYERS], instrs[NLAYERS], tcdm_cont[NLAYERS], l3_wait[NLAYERS], checks[NLAYERS];
 static int32_t fc_out[2];
 
 static uint8_t l2[L2_ARENA] __attribute__((aligned(8)));
@@ -327,7 +327,9 @@ static void network(void *arg)
             gap8_perf_start();
             if (L->wsize) {
                 /* This layer's weights (queued during the previous one) in; the next layer's out. */
+                const uint32_t t0 = gap8_perf_read(GAP8_PERF_CYCLES);
                 dory_l3_wait();
+                l3_wait[i] = gap8_perf_read(GAP8_PERF_CYCLES) - t0;
                 const int j = next_weighted(i);
                 if (j >= 0) dory_l3_read(L3_ADDR(dronet_weights_l3) + layers[j].wsrc, l2 + layers[j].wbuf, layers[j].wsize);
             }
@@ -437,13 +439,14 @@ int main(void)
     uint64_t total = 0, macs = 0;
     for (int i = 0; i < NLAYERS; ++i) total += cycles[i], macs += layers[i].macs;
     char a[24], b[24];
-    printf("\n%-3s %-14s %10s %10s %9s %7s %10s %9s\n", "#", "layer", "MACs", "cycles", "MAC/cyc", "share%", "instr(c0)",
-           "TCDMcont");
+    printf("\n%-3s %-14s %10s %10s %9s %7s %10s %9s %8s\n", "#", "layer", "MACs", "cycles", "MAC/cyc", "share%", "instr(c0)",
+           "TCDMcont", "L3wait");
     for (int i = 0; i < NLAYERS; ++i) {
         fixed2(a, layers[i].macs, cycles[i]);
         fixed2(b, (uint64_t)cycles[i] * 100, total);
-        printf("%-3d %-14s %10lu %10lu %9s %7s %10lu %9lu\n", i, layers[i].name, (unsigned long)layers[i].macs,
-               (unsigned long)cycles[i], a, b, (unsigned long)instrs[i], (unsigned long)tcdm_cont[i]);
+        printf("%-3d %-14s %10lu %10lu %9s %7s %10lu %9lu %8lu\n", i, layers[i].name, (unsigned long)layers[i].macs,
+               (unsigned long)cycles[i], a, b, (unsigned long)instrs[i], (unsigned long)tcdm_cont[i],
+               (unsigned long)l3_wait[i]);
     }
     fixed2(a, macs, total);
     printf("total: %lu MACs, %lu cluster cycles, %s MAC/cycle\n", (unsigned long)macs, (unsigned long)total, a);
