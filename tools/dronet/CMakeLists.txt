@@ -37,6 +37,8 @@ if(GAP8SIM_BUILD_TESTS AND GAP8SIM_HAVE_WORKLOADS)
   dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int
                   -DBUDGET=${CMAKE_SOURCE_DIR}/traces/dronet_budget.json
                   -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/dronet_golden_report.json)
+  # The text input format (model_int/input.txt) given at run time in the flash.
+  dronet_sim_test(gap8_text dronet.elf ${DRONET_DIR}/model_int/input.txt -DFLASH=1 -DGOLDEN=${DRONET_DIR}/model_int)
   # Each kernel on small shapes against the reference's scalar kernels.
   add_test(NAME dronet.kernels
     COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> -DELF=${GAP8SIM_WORKLOADS_DIR}/dronet/dronet_kernel_tests.elf

@@ -5,8 +5,8 @@
  * Memory:
  *   - L3: the weight image (tools/dronet/convert.py) and the built-in input frame sit in HyperRAM,
  *     placed there by the ELF loader (data.S links them to gap8sim's load-only L3 window, see
- *     dma/udma.hpp). A frame given with `gap8sim --flash frame.pgm` (a binary 200x200 PGM at the
- *     start of the HyperFlash) replaces the built-in one.
+ *     dma/udma.hpp). An input given with `gap8sim --flash FILE` (a binary 200x200 PGM, or the text
+ *     format of model_int/input.txt, at the start of the HyperFlash) replaces the built-in one.
  *   - L2: one 410,000 B arena (DORY's l2 buffer) holding the activations and two weight buffers
  *     (the running layer's and the next one's), at the offsets of l2_plan below.
  *   - L1: one 38,000 B arena (DORY's pmsis_l1_malloc(38000)): x, y, W and kappa/lambda slots, two of
@@ -385,17 +385,53 @@ static int pgm_header(const uint8_t *p, int n)
     return i;
 }
 
-/* Reads a PGM at L3 address l3 into the layer-0 input buffer: 0 on success. */
+/* Parses the text input format of model_int/input.txt at L3 address l3 into the layer-0 input
+ * buffer: '#' comment lines, then 40,000 values, one per line ("28.000,\"; the digits before the
+ * first non-digit are the value, the rest of the line is skipped). 0 on success. */
+static int load_text(uint32_t l3)
+{
+    static uint8_t buf[2048] __attribute__((aligned(4)));
+    uint8_t *px = l2 + layers[0].in;
+    int n = 0, val = 0, state = 0; /* 0: between values, 1: comment, 2: digits, 3: rest of the line */
+    for (uint32_t off = 0; off < (4u << 20) && n < 200 * 200; off += sizeof buf) {
+        gap8_hyper_read(l3 + off, buf, sizeof buf);
+        gap8_hyper_wait();
+        for (unsigned i = 0; i < sizeof buf && n < 200 * 200; ++i) {
+            const uint8_t ch = buf[i];
+            if (state == 2 && ch >= '0' && ch <= '9') {
+                if ((val = val * 10 + (ch - '0')) > 255) return -1;
+            } else if (state == 2) {
+                px[n++] = (uint8_t)val;
+                state = ch == '\n' ? 0 : 3;
+            } else if (state == 1 || state == 3) {
+                if (ch == '\n') state = 0;
+            } else if (ch == '#') {
+                state = 1;
+            } else if (ch >= '0' && ch <= '9') {
+                val = ch - '0', state = 2;
+            } else if (ch == 0xFF || ch == 0) {
+                return -1; /* the end of the file (erased flash) before 40,000 values */
+            }
+        }
+    }
+    return n == 200 * 200 ? 0 : -1;
+}
+
+/* Reads the input at L3 address l3 into the layer-0 input buffer: a binary 200x200 PGM, or the
+ * text format of input.txt. 0 on success, -1 if neither, -2 for a malformed text input. */
 static int load_input(uint32_t l3)
 {
     static uint8_t hdr[256] __attribute__((aligned(4)));
     gap8_hyper_read(l3, hdr, sizeof hdr);
     gap8_hyper_wait();
     int off = pgm_header(hdr, sizeof hdr);
-    if (off < 0) return -1;
-    gap8_hyper_read(l3 + (uint32_t)off, l2 + layers[0].in, 200 * 200);
-    gap8_hyper_wait();
-    return 0;
+    if (off >= 0) {
+        gap8_hyper_read(l3 + (uint32_t)off, l2 + layers[0].in, 200 * 200);
+        gap8_hyper_wait();
+        return 0;
+    }
+    if (hdr[0] == '#' || (hdr[0] >= '0' && hdr[0] <= '9')) return load_text(l3) == 0 ? 0 : -2;
+    return -1;
 }
 
 static void fixed2(char *buf, uint64_t num, uint64_t den)
@@ -420,7 +456,12 @@ int main(void)
 {
     gap8_udma_enable(GAP8_UDMA_ID_HYPER);
     const char *source = "flash (--flash)";
-    if (load_input(GAP8_HYPER_FLASH_BASE) != 0) {
+    const int flash = load_input(GAP8_HYPER_FLASH_BASE);
+    if (flash == -2) {
+        printf("dronet: the input in the flash is not 40,000 values of 0..255 (input.txt format)\n");
+        return 2;
+    }
+    if (flash != 0) {
         source = "built-in";
         if (load_input(L3_ADDR(dronet_input_l3)) != 0) {
             printf("dronet: the built-in input is not a 200x200 8-bit binary PGM\n");
