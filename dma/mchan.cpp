@@ -173,6 +173,7 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   queue_.push_back(std::move(t));
   ++stats_.transfers;
   stats_.bytes += cmd.size;
+  (cmd.ext2loc ? stats_.bytes_to_l1 : stats_.bytes_to_l2) += cmd.size;
   if (on_activity_) on_activity_();
 }
 
@@ -289,6 +290,7 @@ bool Mchan::finish(uint64_t cycle) {
       continue;
     }
     uint64_t end = end_cycle(t);
+    if (on_transfer_) on_transfer_(t.channel, t.start, end, t.cmd.size, t.cmd.ext2loc);
     if (--outstanding_[t.counter] == 0) busy_counters_ &= ~(1u << t.counter);
     --channels_[t.channel].queued;
     if (t.cmd.event && notify_) {

@@ -113,6 +113,10 @@ class Mchan {
   }
   /// Called when work is queued, so that the run loop stops sleeping.
   void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
+  /// Observer of every transfer's end (the profiler's timeline): channel, start and end cycles,
+  /// bytes, direction.
+  using TransferObserver = std::function<void(unsigned channel, uint64_t start, uint64_t end, uint32_t bytes, bool to_l1)>;
+  void set_transfer_observer(TransferObserver f) { on_transfer_ = std::move(f); }
 
   bool busy() const { return !queue_.empty(); }
   /// The first cycle >= now at which the engine must be visited (a beat can be posted or the head
@@ -131,6 +135,7 @@ class Mchan {
 
   struct Stats {
     uint64_t transfers = 0, bytes = 0, beats = 0, beat_conflicts = 0;
+    uint64_t bytes_to_l1 = 0, bytes_to_l2 = 0;  ///< queued, by direction
   };
   const Stats& stats() const { return stats_; }
   uint32_t status() const { return busy_counters_; }
@@ -213,6 +218,7 @@ class Mchan {
   Stats stats_;
   std::function<uint64_t(unsigned)> now_of_;
   std::function<void(unsigned, uint32_t, uint64_t)> notify_;
+  TransferObserver on_transfer_;
   std::function<void()> on_activity_;
   std::function<void(unsigned)> block_;
   std::function<void(unsigned, uint64_t)> wake_;

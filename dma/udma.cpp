@@ -243,6 +243,7 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
   }
   ++stats_.transfers;
   stats_.bytes += t.size;
+  if (on_transfer_) on_transfer_(p, t.start_ps, t.end_ps, t.size, rx_tx == 0);
   c.active.reset();
   if (c.shadow) {
     c.active = c.shadow;

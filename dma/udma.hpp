@@ -78,6 +78,10 @@ class Udma final : public memory::Device {
   /// Called when a transfer is queued (the run loop must not sleep past its end).
   void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
   void set_uart_sink(Sink s) { uart_ = std::move(s); }
+  /// Observer of every transfer's end (the profiler's timeline): peripheral, start and end (ps),
+  /// bytes, RX (to L2) or TX.
+  using TransferObserver = std::function<void(unsigned periph, uint64_t start_ps, uint64_t end_ps, uint32_t bytes, bool rx)>;
+  void set_transfer_observer(TransferObserver f) { on_transfer_ = std::move(f); }
 
   /// The earliest pending transfer end in ps, or UINT64_MAX.
   uint64_t next_event_ps() const;
@@ -147,6 +151,7 @@ class Udma final : public memory::Device {
   Stats stats_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   std::function<void(unsigned, uint64_t)> soc_event_;
+  TransferObserver on_transfer_;
   std::function<void()> on_activity_;
   Sink uart_;
 };

@@ -14,3 +14,8 @@ gap8sim_cli_test(budget_missing ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget
   STDERR "MISSING region 'conv9': the program never entered this region")
 gap8sim_cli_test(budget_malformed ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget_malformed.json EXIT 65
   STDERR "budget_malformed.json:3:27: expected a key in double quotes")
+# The DMA engines' tracks in the timeline (cluster DMA and micro-DMA transfers).
+add_test(NAME profile.dma_timeline
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_dma_check.py $<TARGET_FILE:gap8sim>
+          ${GAP8SIM_WORKLOADS_DIR}/dma/dma_double_buffer.elf ${GAP8SIM_WORKLOADS_DIR}/dma/dma_l3.elf
+          ${CMAKE_SOURCE_DIR}/workloads/dma/flash.bin ${CMAKE_CURRENT_BINARY_DIR}/profile_dma_check)

@@ -82,9 +82,26 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
   stacks_.resize(cores_.size());
   tracks_.resize(cores_.size());
   soc.region_device().set_listener(this);
+  dma::Mchan& mchan = soc.cluster().dma();
+  set_dma_counters([&mchan] { return DmaBytes{mchan.stats().bytes_to_l1, mchan.stats().bytes_to_l2}; });
+  if (options_.timeline) {
+    const uint64_t cl_ps = period_ps(soc.config().cl_mhz);
+    mchan.set_transfer_observer([this, cl_ps](unsigned ch, uint64_t start, uint64_t end, uint32_t bytes, bool to_l1) {
+      dma_transfer(0, start * cl_ps, end * cl_ps,
+                   fmt::format("{} {} B ({})", to_l1 ? "L2->L1" : "L1->L2", bytes, ch == 8 ? "FC" : fmt::format("CL{}", ch)));
+    });
+    soc.udma().set_transfer_observer([this](unsigned p, uint64_t start, uint64_t end, uint32_t bytes, bool rx) {
+      const char* dir = p == dma::Udma::kHyper ? (rx ? "L3->L2" : "L2->L3") : (rx ? "RX" : "TX");
+      dma_transfer(1, start, end, fmt::format("{} {} B (periph {})", dir, bytes, p));
+    });
+  }
 }
 
-Profiler::~Profiler() { soc_.region_device().set_listener(nullptr); }
+Profiler::~Profiler() {
+  soc_.region_device().set_listener(nullptr);
+  soc_.cluster().dma().set_transfer_observer(nullptr);
+  soc_.udma().set_transfer_observer(nullptr);
+}
 
 uint64_t Profiler::now_ps(int core_index) const {
   return core(core_index).cycle() * info_[core_index].period_ps;
@@ -168,10 +185,8 @@ uint64_t Profiler::total_macs() const {
   return m;
 }
 
-void Profiler::dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, uint64_t bytes, bool to_l1) {
-  if (options_.timeline)
-    events_.push_back({-1 - static_cast<int>(engine), fmt::format("{} {} B", to_l1 ? "L2->L1" : "L1->L2", bytes),
-                       "dma", start_ps, end_ps});
+void Profiler::dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, const std::string& what) {
+  if (options_.timeline) events_.push_back({-1 - static_cast<int>(engine), what, "dma", start_ps, end_ps});
 }
 
 // ---- Per-instruction observation (traced loop only) ----------------------------------------------

@@ -61,8 +61,9 @@ struct BucketField {
 };
 extern const std::array<BucketField, 12> kBuckets;
 
-/// DMA bytes per direction. Hook for dma/: the DMA model provides a counter (set_dma_counters) and
-/// reports each transfer (dma_transfer) for the timeline.
+/// DMA bytes per direction (the cluster DMA's, queued) and, with --timeline, every transfer of the
+/// cluster DMA (track "DMA 0") and the micro-DMA (track "DMA 1"): the profiler connects to both
+/// engines' observers when it is built.
 struct DmaBytes {
   uint64_t l2_to_l1 = 0, l1_to_l2 = 0;
 };
@@ -115,7 +116,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   /// DMA hook: a function that returns the DMA bytes moved so far (snapshot at region markers).
   void set_dma_counters(std::function<DmaBytes()> f) { dma_counters_ = std::move(f); }
   /// DMA hook: one transfer, for the timeline (engine 0..n, times in ps).
-  void dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, uint64_t bytes, bool to_l1);
+  void dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, const std::string& what);
 
   void region_begin(int core_index, const std::string& name, uint64_t macs) override;
   void region_end(int core_index, const std::string& name) override;

@@ -276,7 +276,7 @@ Json timeline_json(const Profiler& p) {
   int max_engine = -1;
   for (const TimelineEvent& e : p.timeline())
     if (e.core < 0) max_engine = std::max(max_engine, -1 - e.core);
-  for (int e = 0; e <= max_engine; ++e) meta(100 + e, fmt::format("DMA {}", e));
+  for (int e = 0; e <= max_engine; ++e) meta(100 + e, e == 0 ? "cluster DMA" : e == 1 ? "micro-DMA" : fmt::format("DMA {}", e));
   for (const TimelineEvent& e : p.timeline()) {
     Json o = Json::object();
     o.set("name", e.name);

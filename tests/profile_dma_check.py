@@ -1,0 +1,35 @@
+#!/usr/bin/env python3
+"""profile_dma_check.py SIM DMA_DOUBLE_BUFFER_ELF DMA_L3_ELF FLASH OUTDIR - the DMA engines in the
+profiler's timeline: workloads/dma/dma_double_buffer queues 24 L2->L1 transfers of 4096 B (track
+"cluster DMA", tid 100); dma_l3 moves data between L2 and the HyperBus memories (track
+"micro-DMA", tid 101)."""
+import json, os, subprocess, sys
+
+sim, db_elf, l3_elf, flash, out = sys.argv[1:6]
+os.makedirs(out, exist_ok=True)
+errors = []
+
+def timeline(elf, extra, name):
+    path = os.path.join(out, name)
+    p = subprocess.run([sim, "--timeline", path] + extra + [elf], capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"{elf}: exit {p.returncode}\n{p.stderr}")
+    t = json.load(open(path))
+    return t["traceEvents"] if isinstance(t, dict) else t
+
+ev = timeline(db_elf, [], "db.json")
+dma = [e for e in ev if e.get("cat") == "dma"]
+if len(dma) != 24 or any(e["tid"] != 100 or e["name"] != "L2->L1 4096 B (CL0)" or e["dur"] <= 0 for e in dma):
+    errors.append(f"dma_double_buffer: want 24 'L2->L1 4096 B (CL0)' events on tid 100, got {[(e['tid'], e['name']) for e in dma]}")
+names = {e["tid"]: e["args"]["name"] for e in ev if e.get("ph") == "M" and e.get("name") == "thread_name"}
+if names.get(100) != "cluster DMA":
+    errors.append(f"dma_double_buffer: track 100 is {names.get(100)!r}")
+
+ev = timeline(l3_elf, ["--flash", flash], "l3.json")
+l3 = [e for e in ev if e.get("cat") == "dma" and e["tid"] == 101]
+if not any(e["name"].startswith("L3->L2") for e in l3) or not any(e["name"].startswith("L2->L3") for e in l3):
+    errors.append(f"dma_l3: want L3->L2 and L2->L3 events on tid 101, got {[e['name'] for e in l3]}")
+
+if errors:
+    sys.exit("\n".join(errors))
+print(f"PASS: {len(dma)} cluster-DMA and {len(l3)} micro-DMA timeline events")
