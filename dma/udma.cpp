@@ -34,38 +34,39 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
 }
 
 void Udma::ensure_memories() {
-  // Allocated on first use: most programs never touch L3, and 72 MB cost time to fill.
-  if (hyperram_.empty()) {
-    hyperram_.assign(config_.hyperram_size, 0);
-    hyperflash_.assign(config_.hyperflash_size, 0xFF);  // erased flash reads 0xFF
-  }
+  // Allocated on first use: most programs never touch L3. The flash grows on demand (flash_at):
+  // filling 64 MB with 0xFF costs a noticeable part of a PULP-Dronet run, which uses a few KB of it.
+  if (hyperram_.empty()) hyperram_.assign(config_.hyperram_size, 0);
+}
+
+uint8_t* Udma::flash_at(uint64_t off, uint64_t size) {
+  if (off + size > config_.hyperflash_size) return nullptr;
+  if (hyperflash_.size() < off + size) hyperflash_.resize(off + size, 0xFF);  // erased flash reads 0xFF
+  return hyperflash_.data() + off;
 }
 
 void Udma::load_flash(const std::string& path) {
-  ensure_memories();
   std::ifstream f(path, std::ios::binary);
   if (!f) throw NoInputError(fmt::format("cannot open flash image {}", path));
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (bytes.size() > hyperflash_.size())
+  uint8_t* dst = flash_at(0, bytes.size());
+  if (dst == nullptr)
     throw BadInputError(fmt::format("flash image {} has {} bytes; the HyperFlash holds {}", path, bytes.size(),
-                                         hyperflash_.size()));
-  std::memcpy(hyperflash_.data(), bytes.data(), bytes.size());
+                                         config_.hyperflash_size));
+  std::memcpy(dst, bytes.data(), bytes.size());
 }
 
 bool Udma::load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, uint32_t memsz) {
   if (paddr < kL3LoadBase) return false;
   uint64_t ext = paddr - kL3LoadBase;
-  std::vector<uint8_t>* mem = nullptr;
-  if (ext + memsz <= config_.hyperram_size) {
-    mem = &hyperram();
-  } else if (ext >= kFlashBase && ext - kFlashBase + memsz <= config_.hyperflash_size) {
-    mem = &hyperflash();
-    ext -= kFlashBase;
-  } else {
-    return false;
-  }
-  std::memcpy(mem->data() + ext, data, filesz);
-  std::memset(mem->data() + ext + filesz, 0, memsz - filesz);
+  uint8_t* dst = nullptr;
+  if (ext + memsz <= config_.hyperram_size)
+    dst = hyperram().data() + ext;
+  else if (ext >= kFlashBase)
+    dst = flash_at(ext - kFlashBase, memsz);
+  if (dst == nullptr) return false;
+  std::memcpy(dst, data, filesz);
+  std::memset(dst + filesz, 0, memsz - filesz);
   return true;
 }
 
@@ -150,9 +151,10 @@ uint8_t* Udma::ext_memory(unsigned p, unsigned rx_tx, const Transfer& t) {
     ensure_memories();
     if (t.ext >= kFlashBase) {
       uint64_t off = t.ext - kFlashBase;
-      if (off + t.size > hyperflash_.size())
-        fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperFlash", hyperflash_.size() >> 20));
-      return hyperflash_.data() + off;
+      uint8_t* f = flash_at(off, t.size);
+      if (f == nullptr)
+        fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperFlash", config_.hyperflash_size >> 20));
+      return f;
     }
     if (uint64_t{t.ext} + t.size > hyperram_.size())
       fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperRAM", hyperram_.size() >> 20));

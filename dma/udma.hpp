@@ -92,8 +92,9 @@ class Udma final : public memory::Device {
     ensure_memories();
     return hyperram_;
   }
+  /// The whole flash (64 MB, erased bytes 0xFF): allocates all of it.
   std::vector<uint8_t>& hyperflash() {
-    ensure_memories();
+    flash_at(0, config_.hyperflash_size);
     return hyperflash_;
   }
   /// Loads a file at the start of the HyperFlash; throws NoInputError if it cannot be read,
@@ -132,6 +133,8 @@ class Udma final : public memory::Device {
   };
 
   void ensure_memories();
+  /// [off, off + size) of the flash, allocating (erased) up to its end; nullptr beyond the flash.
+  uint8_t* flash_at(uint64_t off, uint64_t size);
   void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
   uint64_t duration_ps(unsigned p, const Transfer& t) const;
