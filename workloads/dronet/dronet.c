@@ -142,6 +142,7 @@ typedef struct {
     uint8_t *x[2], *x2[2], *y[2], *w[2], *kl[2], *im2col;
 } l1_plan_t;
 
+/* Lays out the layer's L1 buffers in the arena; returns the bytes used (<= L1_ARENA), or -1. */
 static int l1_layout(const layer_t *L, l1_plan_t *p)
 {
     const int ntiles = tile_count(L), ncout = (L->cout + L->tc - 1) / L->tc;
@@ -168,7 +169,7 @@ static int l1_layout(const layer_t *L, l1_plan_t *p)
     q += nwb * ks;
     p->im2col = q;
     if (L->kind == CONV) q += NCORES * 2 * conv_k4(L);
-    return q <= l1 + L1_ARENA;
+    return q <= l1 + L1_ARENA ? (int)(q - l1) : -1;
 }
 
 /* Queues tile t's input(s) into L1 (input rows split across the cores; a row is contiguous in L2
@@ -249,7 +250,7 @@ static void run_kernel(const layer_t *L, const tile_t *t, const l1_plan_t *p, in
 static void run_layer(const layer_t *L)
 {
     l1_plan_t p;
-    if (!l1_layout(L, &p)) {
+    if (l1_layout(L, &p) < 0) {
         if (gap8_core_id() == 0) printf("%s: the L1 tiles do not fit %d B\n", L->name, L1_ARENA);
         return;
     }
@@ -480,14 +481,15 @@ int main(void)
     uint64_t total = 0, macs = 0;
     for (int i = 0; i < NLAYERS; ++i) total += cycles[i], macs += layers[i].macs;
     char a[24], b[24];
-    printf("\n%-3s %-14s %10s %10s %9s %7s %10s %9s %8s\n", "#", "layer", "MACs", "cycles", "MAC/cyc", "share%", "instr(c0)",
-           "TCDMcont", "L3wait");
+    printf("\n%-3s %-14s %10s %10s %9s %7s %10s %9s %8s %5s %6s\n", "#", "layer", "MACs", "cycles", "MAC/cyc", "share%",
+           "instr(c0)", "TCDMcont", "L3wait", "tiles", "L1 B");
     for (int i = 0; i < NLAYERS; ++i) {
         fixed2(a, layers[i].macs, cycles[i]);
         fixed2(b, (uint64_t)cycles[i] * 100, total);
-        printf("%-3d %-14s %10lu %10lu %9s %7s %10lu %9lu %8lu\n", i, layers[i].name, (unsigned long)layers[i].macs,
+        l1_plan_t p1;
+        printf("%-3d %-14s %10lu %10lu %9s %7s %10lu %9lu %8lu %5d %6d\n", i, layers[i].name, (unsigned long)layers[i].macs,
                (unsigned long)cycles[i], a, b, (unsigned long)instrs[i], (unsigned long)tcdm_cont[i],
-               (unsigned long)l3_wait[i]);
+               (unsigned long)l3_wait[i], tile_count(&layers[i]), l1_layout(&layers[i], &p1));
     }
     fixed2(a, macs, total);
     printf("total: %lu MACs, %lu cluster cycles, %s MAC/cycle\n", (unsigned long)macs, (unsigned long)total, a);
