@@ -78,6 +78,10 @@ class Udma final : public memory::Device {
   /// Called when a transfer is queued (the run loop must not sleep past its end).
   void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
   void set_uart_sink(Sink s) { uart_ = std::move(s); }
+  /// Observer of every transfer's end (the profiler's timeline): peripheral, start and end (ps),
+  /// bytes, RX (to L2) or TX.
+  using TransferObserver = std::function<void(unsigned periph, uint64_t start_ps, uint64_t end_ps, uint32_t bytes, bool rx)>;
+  void set_transfer_observer(TransferObserver f) { on_transfer_ = std::move(f); }
 
   /// The earliest pending transfer end in ps, or UINT64_MAX.
   uint64_t next_event_ps() const;
@@ -88,13 +92,24 @@ class Udma final : public memory::Device {
     ensure_memories();
     return hyperram_;
   }
+  /// The whole flash (64 MB, erased bytes 0xFF): allocates all of it.
   std::vector<uint8_t>& hyperflash() {
-    ensure_memories();
+    flash_at(0, config_.hyperflash_size);
     return hyperflash_;
   }
   /// Loads a file at the start of the HyperFlash; throws NoInputError if it cannot be read,
   /// BadInputError if it is larger than the flash.
   void load_flash(const std::string& path);
+
+  /// Load-only L3 window of the ELF loader: GAP8 has no memory-mapped L3, so a program that wants
+  /// data in HyperRAM or HyperFlash at start-up (as the SDK's flasher and readfs put it there)
+  /// links it at kL3LoadBase + the HyperBus EXT_ADDR: [0x80000000, +8 MB) is the HyperRAM,
+  /// [0x81000000, +64 MB) the HyperFlash. No core can address this window (an access is an
+  /// unmapped-address fault); only the loader writes it, after --flash, so a segment wins over it.
+  static constexpr uint32_t kL3LoadBase = 0x80000000;
+  /// Places an ELF segment at [paddr, paddr + memsz) of that window (bytes past filesz are zero);
+  /// false if the range is not inside one of the two memories.
+  bool load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, uint32_t memsz);
 
   struct Stats {
     uint64_t transfers = 0, bytes = 0;
@@ -124,6 +139,8 @@ class Udma final : public memory::Device {
   };
 
   void ensure_memories();
+  /// [off, off + size) of the flash, allocating (erased) up to its end; nullptr beyond the flash.
+  uint8_t* flash_at(uint64_t off, uint64_t size);
   void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
   uint64_t duration_ps(unsigned p, const Transfer& t) const;
@@ -144,6 +161,7 @@ class Udma final : public memory::Device {
   Stats stats_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   std::function<void(unsigned, uint64_t)> soc_event_;
+  TransferObserver on_transfer_;
   std::function<void()> on_activity_;
   Sink uart_;
 };

@@ -12,7 +12,7 @@
 
 namespace gap8::profile {
 
-const std::array<BucketField, 11> kBuckets = {{
+const std::array<BucketField, 12> kBuckets = {{
     {"exec", &Breakdown::exec},
     {"load_use", &Breakdown::load_use},
     {"branch", &Breakdown::branch},
@@ -23,6 +23,7 @@ const std::array<BucketField, 11> kBuckets = {{
     {"icache_miss", &Breakdown::icache_miss},
     {"memory", &Breakdown::memory},
     {"event_wait", &Breakdown::event_wait},
+    {"dma_wait", &Breakdown::dma_wait},
     {"sleep", &Breakdown::sleep},
 }};
 
@@ -39,6 +40,7 @@ Breakdown Breakdown::of(const sim::CoreStats& s) {
   b.memory = s.memory;
   b.event_wait = s.elw;
   b.sleep = s.sleep;
+  b.dma_wait = s.dma_wait;
   b.loads = s.loads;
   b.stores = s.stores;
   return b;
@@ -80,9 +82,26 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
   stacks_.resize(cores_.size());
   tracks_.resize(cores_.size());
   soc.region_device().set_listener(this);
+  dma::Mchan& mchan = soc.cluster().dma();
+  set_dma_counters([&mchan] { return DmaBytes{mchan.stats().bytes_to_l1, mchan.stats().bytes_to_l2}; });
+  if (options_.timeline) {
+    const uint64_t cl_ps = period_ps(soc.config().cl_mhz);
+    mchan.set_transfer_observer([this, cl_ps](unsigned ch, uint64_t start, uint64_t end, uint32_t bytes, bool to_l1) {
+      dma_transfer(0, start * cl_ps, end * cl_ps,
+                   fmt::format("{} {} B ({})", to_l1 ? "L2->L1" : "L1->L2", bytes, ch == 8 ? "FC" : fmt::format("CL{}", ch)));
+    });
+    soc.udma().set_transfer_observer([this](unsigned p, uint64_t start, uint64_t end, uint32_t bytes, bool rx) {
+      const char* dir = p == dma::Udma::kHyper ? (rx ? "L3->L2" : "L2->L3") : (rx ? "RX" : "TX");
+      dma_transfer(1, start, end, fmt::format("{} {} B (periph {})", dir, bytes, p));
+    });
+  }
 }
 
-Profiler::~Profiler() { soc_.region_device().set_listener(nullptr); }
+Profiler::~Profiler() {
+  soc_.region_device().set_listener(nullptr);
+  soc_.cluster().dma().set_transfer_observer(nullptr);
+  soc_.udma().set_transfer_observer(nullptr);
+}
 
 uint64_t Profiler::now_ps(int core_index) const {
   return core(core_index).cycle() * info_[core_index].period_ps;
@@ -95,7 +114,8 @@ std::vector<Breakdown> Profiler::snapshot(uint64_t t_ps) const {
     s[i] = Breakdown::of(c.stats());
     if (c.state() == sim::CoreState::kSleeping) {
       uint64_t t = t_ps / info_[i].period_ps;
-      if (t > c.cycle()) s[i].sleep += t - c.cycle();  // sleep not yet charged
+      if (t > c.cycle())  // sleep not yet charged, in the bucket it will be charged to
+        (c.sleep_bucket() == &sim::CoreStats::dma_wait ? s[i].dma_wait : s[i].sleep) += t - c.cycle();
     }
   }
   return s;
@@ -165,10 +185,8 @@ uint64_t Profiler::total_macs() const {
   return m;
 }
 
-void Profiler::dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, uint64_t bytes, bool to_l1) {
-  if (options_.timeline)
-    events_.push_back({-1 - static_cast<int>(engine), fmt::format("{} {} B", to_l1 ? "L2->L1" : "L1->L2", bytes),
-                       "dma", start_ps, end_ps});
+void Profiler::dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps, const std::string& what) {
+  if (options_.timeline) events_.push_back({-1 - static_cast<int>(engine), what, "dma", start_ps, end_ps});
 }
 
 // ---- Per-instruction observation (traced loop only) ----------------------------------------------
@@ -219,10 +237,10 @@ void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc
   CoreTrack& t = tracks_[idx];
   const sim::CoreStats& s = c.stats();
   uint64_t total = s.cycles();
-  if (options_.timeline && s.sleep != t.last_sleep) {
+  if (options_.timeline && s.sleep + s.dma_wait != t.last_sleep) {
     uint64_t issue = c.cycle() - cycles;
-    sleep_event(idx, issue - (s.sleep - t.last_sleep), issue);
-    t.last_sleep = s.sleep;
+    sleep_event(idx, issue - (s.sleep + s.dma_wait - t.last_sleep), issue);
+    t.last_sleep = s.sleep + s.dma_wait;
   }
   if (!options_.functions) return;
   const sim::Symbol* fn = function_at(t, pc);
@@ -263,9 +281,10 @@ void Profiler::finish() {
   for (size_t i = 0; i < cores_.size(); ++i) {
     CoreTrack& t = tracks_[i];
     uint64_t c = total_[i].cycles();
-    if (options_.timeline && total_[i].sleep > t.last_sleep && t.last_cycles + 0 <= c) {
+    const uint64_t asleep = total_[i].sleep + total_[i].dma_wait;
+    if (options_.timeline && asleep > t.last_sleep && t.last_cycles + 0 <= c) {
       uint64_t end = end_ps_ / info_[i].period_ps;
-      sleep_event(static_cast<int>(i), end - (total_[i].sleep - t.last_sleep), end);
+      sleep_event(static_cast<int>(i), end - (asleep - t.last_sleep), end);
     }
     if (options_.functions && t.started) {
       // Cycles after the last instruction (the final sleep) go to the function it was in.

@@ -25,5 +25,5 @@ sim_insns=$(sed -n 's/^instructions *\([0-9]*\).*/\1/p' "$out")
 [ -n "$host" ] && [ -n "$sim_insns" ] && [ "$sim_insns" -gt 0 ] ||
   { echo "host_instructions: could not read the counts" >&2; exit 70; }
 awk -v h="$host" -v s="$sim_insns" -v e="$elf" -v c="$cycles" 'BEGIN {
-  printf "%s (%s FC cycles): %d host instructions / %d simulated = %.1f per simulated instruction\n",
+  printf "%s (%s FC cycles): %.0f host instructions / %.0f simulated = %.1f per simulated instruction\n",
          e, c, h, s, h / s }'

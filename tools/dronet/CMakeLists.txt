@@ -32,7 +32,19 @@ if(GAP8SIM_BUILD_TESTS AND GAP8SIM_HAVE_WORKLOADS)
               -DREF=$<TARGET_FILE:dronet_ref> -DWEIGHTS=${DRONET_DIR}/generated/dronet_weights.bin
               -DINPUT=${input} ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dronet_test.cmake)
   endfunction()
-  dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int)
-  dronet_sim_test(gap8_frame1 dronet_frame1.elf ${DRONET_DIR}/frames/frame_1.pgm)
-  dronet_sim_test(gap8_frame5 dronet_frame5.elf ${DRONET_DIR}/frames/frame_5.pgm)
+  # The golden run also checks the PULP-Dronet cycle budget (traces/dronet_budget.json: every
+  # layer's profiler region and the total, 3% over the measured cycles fails).
+  dronet_sim_test(gap8_golden dronet.elf ${DRONET_DIR}/generated/input.pgm -DGOLDEN=${DRONET_DIR}/model_int
+                  -DBUDGET=${CMAKE_SOURCE_DIR}/traces/dronet_budget.json
+                  -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/dronet_golden_report.json)
+  # The text input format (model_int/input.txt) given at run time in the flash.
+  dronet_sim_test(gap8_text dronet.elf ${DRONET_DIR}/model_int/input.txt -DFLASH=1 -DGOLDEN=${DRONET_DIR}/model_int)
+  # Each kernel on small shapes against the reference's scalar kernels.
+  add_test(NAME dronet.kernels
+    COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> -DELF=${GAP8SIM_WORKLOADS_DIR}/dronet/dronet_kernel_tests.elf
+            -DREF=$<TARGET_FILE:dronet_ref> -P ${CMAKE_CURRENT_SOURCE_DIR}/run_kernel_test.cmake)
+  # The nine real frames, given at run time in the HyperFlash (gap8sim --flash).
+  foreach(f RANGE 1 9)
+    dronet_sim_test(gap8_frame${f} dronet.elf ${DRONET_DIR}/frames/frame_${f}.pgm -DFLASH=1)
+  endforeach()
 endif()
