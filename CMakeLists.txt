@@ -74,6 +74,12 @@ add_library(libgap8sim STATIC
   sim/soc/apb_soc_ctrl.cpp
   sim/soc/gap8_soc.cpp
   sim/soc/stdout_device.cpp
+  # issue 11: the SoC around the cores (GAP8 SDK programs)
+  sim/soc/fc_timer.cpp
+  sim/soc/fll.cpp
+  sim/soc/peripheral_report.cpp
+  sim/soc/pmu.cpp
+  sim/soc/soc_event_generator.cpp
 )
 add_library(gap8sim::gap8sim ALIAS libgap8sim)
 set_target_properties(libgap8sim PROPERTIES OUTPUT_NAME gap8sim EXPORT_NAME gap8sim POSITION_INDEPENDENT_CODE ON)

@@ -49,6 +49,8 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
     views_.push_back(std::move(v));
   }
   eu_.attach(raw);
+  for (unsigned c = 0; c < raw.size(); ++c)  // interrupts: the event unit acknowledges on entry
+    raw[c]->set_irq_ack([this, c](unsigned irq) { eu_.acknowledge(c, irq); });
   // The DMA's channels 0..7 are the cores, channel 8 the FC (through set_fc_dma).
   dma_.set_clock([this](unsigned ch) { return ch < cores() ? cores_[ch]->cycle() : external_now(); });
   dma_.set_notify([this](unsigned ch, uint32_t mask, uint64_t cycle) {

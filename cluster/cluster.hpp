@@ -96,7 +96,11 @@ class Cluster {
   uint64_t now() const { return now_; }
   /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.
   uint64_t run_until(uint64_t until);
-  void stop() { stop_ = true; }
+  /// Makes run_until() return soon: the core running alone stops after its current instruction.
+  void stop() {
+    stop_ = true;
+    if (current_ != nullptr) current_->request_stop();
+  }
   /// True while some core is running (not sleeping, halted or off).
   bool any_running() const;
   /// The cycle at which the cluster must be re-run when nothing else happens: the earliest

@@ -25,6 +25,7 @@ constexpr uint32_t kBarTriggerMask = 0x00, kBarStatus = 0x04, kBarStatusSummary 
                    kBarTriggerWait = 0x18, kBarTriggerWaitClear = 0x1C;
 // Global view: core areas at 0x40 c, software-event triggers for other masters at 0x600 + 4e.
 constexpr uint32_t kGlobalSwEventBase = 0x600, kGlobalSwEventEnd = 0x640;
+constexpr uint32_t kSocFifo = 0x700;  // EU_SOC_EVENTS_AREA_OFFSET (FACTS.md D "SoC-event FIFO")
 }  // namespace
 
 EventUnit::EventUnit(std::string name, unsigned cores, int first_core_index, uint32_t wakeup_latency)
@@ -55,8 +56,27 @@ unsigned EventUnit::local_core(const memory::Initiator& who) const {
 
 uint64_t EventUnit::now_of(unsigned core) const { return cores_[core]->cycle(); }
 
+void EventUnit::update(unsigned c) {
+  CoreRegs& r = cores_state_[c];
+  if (levels_) r.buffer |= levels_();
+  if (cores_[c] != nullptr) cores_[c]->set_irq_lines(r.buffer & r.irq_mask);
+}
+
+void EventUnit::acknowledge(unsigned c, unsigned irq) {
+  cores_state_[c].buffer &= ~(1u << irq);
+  update(c);
+}
+
+void EventUnit::levels_changed(uint64_t cycle) {
+  for (unsigned c = 0; c < cores_.size(); ++c) {
+    update(c);
+    try_wake(c, cycle);
+  }
+}
+
 void EventUnit::deliver(unsigned c, uint32_t bits, uint64_t cycle) {
   cores_state_[c].buffer |= bits;
+  update(c);
   try_wake(c, cycle);
 }
 
@@ -75,6 +95,8 @@ void EventUnit::try_wake(unsigned c, uint64_t cycle) {
     case Wait::kDispatch: ready = !r.dispatch.empty(); break;
     case Wait::kMutex: ready = !mutex_locked_; break;
   }
+  // An interrupt the core will take also ends its sleep; it replays the wait after mret.
+  if (!ready && (r.buffer & r.irq_mask) != 0 && (cores_[c]->hart().mstatus & isa::kMstatusMie)) ready = true;
   if (!ready) return;
   r.wait = Wait::kNone;
   resume_[c] = true;
@@ -89,7 +111,10 @@ uint32_t EventUnit::wait_read(unsigned c, Wait kind, uint32_t offset) {
     case Wait::kEventClear:
       if ((r.buffer & r.mask) != 0) {
         uint32_t v = r.buffer & r.mask;
-        if (kind == Wait::kEventClear) r.buffer &= ~v;
+        if (kind == Wait::kEventClear) {
+          r.buffer &= ~v;
+          update(c);
+        }
         return v;
       }
       break;
@@ -168,6 +193,7 @@ void EventUnit::core_write(unsigned c, uint32_t reg, uint32_t value, uint32_t of
     case kBufferClear: r.buffer &= ~value; break;
     default: unmodelled(offset, 4, true);
   }
+  if (reg >= kIrqMask) update(c);
 }
 
 uint32_t EventUnit::read(uint32_t offset, unsigned size, const memory::Initiator& who) {
@@ -269,6 +295,7 @@ uint32_t EventUnit::GlobalView::read(uint32_t offset, unsigned size, const memor
     uint32_t reg = offset % kCoreArea;
     if (reg != kEventWait && reg != kEventWaitClear) return eu_.core_read(c, reg, offset);
   }
+  if (size == 4 && offset == kSocFifo && eu_.soc_fifo_) return eu_.soc_fifo_();
   eu_.unmodelled(offset, size, false);
 }
 

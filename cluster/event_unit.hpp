@@ -13,6 +13,11 @@
 // Global view (0x10200800 for the cluster, 0x1B200800 for the FC): core c's registers at 0x40 c, and
 // the software-event triggers for other masters at 0x600 + 4e.
 //
+// Interrupts: each core's IRQ lines are buffer & IRQ mask; the core takes one when its mstatus.MIE
+// is set and acknowledges it here (the buffer bit is cleared on entry, SDK_RUNTIME.md 5). A core
+// asleep in an event wait with MIE set is woken by a line as well; after the handler's mret it
+// replays the wait.
+//
 // Sleeping: a read that must wait (EVENT_WAIT with nothing pending, an empty dispatcher, a taken mutex,
 // a barrier not yet complete) blocks the reading core: the core replays the load when it is woken,
 // and it costs no host time while asleep. Waking takes `wakeup_latency` cycles after the event
@@ -63,6 +68,18 @@ class EventUnit final : public memory::Device {
   /// The clock of the receiving cores for events from outside (the global view's triggers).
   void set_external_clock(std::function<uint64_t()> now) { external_now_ = std::move(now); }
 
+  /// Level-sensitive events: `levels()` returns the events whose source is still asserted (the
+  /// FC's SoC-event FIFO keeps event 27 up while it is not empty); a buffer clear of such an event
+  /// (BUFFER_CLEAR, a wait-and-clear, an IRQ acknowledge) leaves it set.
+  void set_level_events(std::function<uint32_t()> levels) { levels_ = std::move(levels); }
+  /// The SoC-event FIFO read at global offset 0x700 (EU_SOC_EVENTS_AREA_OFFSET): returns
+  /// (1 << 31) | id, or 0 when empty. Unset: the offset is not modelled.
+  void set_soc_fifo(std::function<uint32_t()> pop) { soc_fifo_ = std::move(pop); }
+  /// A level source changed (it was raised or fell): re-evaluates the buffers.
+  void levels_changed(uint64_t cycle);
+  /// Interrupt acknowledge (called by core c when it takes IRQ irq): clears buffer bit irq.
+  void acknowledge(unsigned c, unsigned irq);
+
   /// Why a core sleeps, for deadlock reports.
   std::string describe_wait(unsigned core) const;
   bool waiting(unsigned core) const { return cores_state_[core].wait != Wait::kNone; }
@@ -101,6 +118,8 @@ class EventUnit final : public memory::Device {
   void barrier_arrive(unsigned id, uint32_t arriving, uint64_t cycle);
   void deliver(unsigned c, uint32_t event_bits, uint64_t cycle);
   void try_wake(unsigned c, uint64_t cycle);
+  /// After the buffer or IRQ mask of core c changed: re-asserts level events, updates its IRQ lines.
+  void update(unsigned c);
   [[noreturn]] void unmodelled(uint32_t offset, unsigned size, bool write) const;
 
   std::string name_;
@@ -115,6 +134,8 @@ class EventUnit final : public memory::Device {
   std::vector<bool> resume_;          ///< core was woken and will replay its blocked load
   std::vector<uint32_t> blocked_on_;  ///< offset of the load a core blocked on
   std::function<uint64_t()> external_now_;
+  std::function<uint32_t()> levels_;
+  std::function<uint32_t()> soc_fifo_;
   GlobalView global_{*this};
 };
 

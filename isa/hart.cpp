@@ -4,7 +4,6 @@
 namespace gap8::isa {
 
 namespace {
-constexpr uint32_t kMstatusMie = 1u << 3;
 constexpr uint32_t kMstatusMpie = 1u << 7;
 constexpr uint32_t kMstatusMpp = 3u << 11;  // always machine mode
 constexpr uint32_t kMstatusWritable = kMstatusMie | kMstatusMpie;
@@ -22,7 +21,7 @@ uint32_t Hart::csr_read(uint32_t csr) {
     case 0x341: return mepc;
     case 0x342: return mcause;
     case 0x343: return mtval;
-    case 0x344: return 0;  // mip: interrupts are delivered by the event unit, none pend here
+    case 0x344: return mip;  // the event unit's pending IRQ lines (sim/core: set_irq_lines)
     case 0xB00: case 0xC00: return static_cast<uint32_t>(cycle);
     case 0xB80: case 0xC80: return static_cast<uint32_t>(cycle >> 32);
     case 0xB02: case 0xC02: return static_cast<uint32_t>(instret);
@@ -80,6 +79,13 @@ void Hart::take_exception(uint32_t cause_code, uint32_t vector_offset, uint32_t 
   mtval = tval;
   mstatus = (mstatus & ~(kMstatusMie | kMstatusMpie)) | ((mstatus & kMstatusMie) ? kMstatusMpie : 0);
   npc = (mtvec & ~0xFFu) + vector_offset;
+}
+
+void Hart::take_interrupt(unsigned irq) {
+  mepc = pc;
+  mcause = cause::kInterrupt | (irq & 31);
+  mstatus = (mstatus & ~(kMstatusMie | kMstatusMpie)) | ((mstatus & kMstatusMie) ? kMstatusMpie : 0);
+  pc = npc = (mtvec & ~0xFFu) + 4 * (irq & 31);
 }
 
 void Hart::mret() {

@@ -19,7 +19,10 @@ namespace cause {
 inline constexpr uint32_t kIllegalInstruction = 2;
 inline constexpr uint32_t kBreakpoint = 3;
 inline constexpr uint32_t kEcallM = 11;
+inline constexpr uint32_t kInterrupt = 0x80000000u;  ///< mcause bit 31: an interrupt, id in [4:0]
 }  // namespace cause
+
+inline constexpr uint32_t kMstatusMie = 1u << 3;  ///< mstatus.MIE: interrupts enabled
 
 /// Where RI5CY (GAP8 generation, RTL18) sends exceptions: the vector table base is mtvec with its low
 /// 8 bits ignored, reset at +0x80, illegal instruction at +0x84, ecall at +0x88 (gap8/FACTS.md C,
@@ -66,6 +69,7 @@ class Hart {
   uint32_t mtval = 0;
   uint32_t mscratch = 0;
   uint32_t mie = 0;
+  uint32_t mip = 0;     ///< the event unit's IRQ lines to this core (buffer & IRQ mask), read-only
   uint32_t hartid = 0;  ///< mhartid: {cluster id at bits 10:5, core id at 3:0}
 
   /// mcycle/minstret: kept by the core's timing loop, visible through the CSRs.
@@ -109,6 +113,10 @@ class Hart {
 
   /// Takes an exception: mepc = pc, mcause, mtval, mstatus.MPIE/MIE, npc = vector.
   void take_exception(uint32_t cause_code, uint32_t vector_offset, uint32_t tval);
+  /// Takes interrupt irq at an instruction boundary (RI5CY vectored mode, gap8/SDK_RUNTIME.md 5):
+  /// mepc = pc (the instruction not yet executed), mcause = 0x80000000 | irq, MPIE = MIE, MIE = 0,
+  /// pc = npc = mtvec base + 4 irq.
+  void take_interrupt(unsigned irq);
   /// Returns from a trap (mret).
   void mret();
 };

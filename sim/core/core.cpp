@@ -177,11 +177,13 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
     case TimingClass::kCsr:
       extra += t.csr_cycles - 1;
       stats_.multicycle += t.csr_cycles - 1;
+      if (irq_ready()) set_irq_lines(h.mip);  // MIE was just set with a line pending
       break;
     case TimingClass::kMret:
       extra += t.mret_cycles - 1;
       stats_.multicycle += t.mret_cycles - 1;
       redirect_unaligned_ = (h.npc & 2) != 0;
+      if (irq_ready()) set_irq_lines(h.mip);
       break;
     case TimingClass::kTrapEntry:
       extra += t.trap_entry_cycles - 1;
@@ -363,19 +365,44 @@ void Core::wake(uint64_t cycle) {
   if (wake_hook_) wake_hook_();
 }
 
+// Interrupt entry (gap8/SDK_RUNTIME.md 5): the highest pending line wins [U: RI5CY's event unit
+// gives the IRQ id; the priority order among several pending lines is not documented for GAP8].
+// The entry costs trap_entry_cycles like an exception, and the pipeline state is flushed.
+void Core::take_interrupt() {
+  unsigned irq = 31u - static_cast<unsigned>(__builtin_clz(hart_.mip));
+  if (irq_ack_) irq_ack_(irq);  // the event unit clears buffer bit irq and updates the lines
+  hart_.take_interrupt(irq);
+  ++interrupts_;
+  hart_.cycle += timing_.trap_entry_cycles;
+  stats_.multicycle += timing_.trap_entry_cycles;
+  load_rd_mask_ = mul_rd_mask_ = prev_writes_ = 0;
+  redirect_unaligned_ = false;
+  icache_line_ = ~0u;
+}
+
 uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
   at_access_ = false;
   if (state_ != CoreState::kRunning) return hart_.cycle;
   until_ = until;
   access_limit_ = access_limit;
+  stop_requested_ = false;
   for (;;) {
+    if (irq_ready()) [[unlikely]]
+      take_interrupt();
+    irq_stop_ = false;
     bool done = guarded([&] {
       if (tracer_ != nullptr)
         stop_at_memory ? loop<true, true>() : loop<true, false>();
       else
         stop_at_memory ? loop<false, true>() : loop<false, false>();
     });
-    if (done) return hart_.cycle;
+    if (!done) continue;
+    // The loop was cut short for an interrupt alone: take it and go on to `until`.
+    if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning && !at_access_) {
+      until_ = until;
+      continue;
+    }
+    return hart_.cycle;
   }
 }
 

@@ -93,7 +93,27 @@ class Core {
   bool stopped_at_access() const { return at_access_; }
   uint32_t pending_access_addr() const { return access_addr_; }
   /// Makes run() return after the current instruction (e.g. the program wrote its exit status).
-  void request_stop() { until_ = 0; }
+  void request_stop() {
+    until_ = 0;
+    stop_requested_ = true;
+  }
+
+  /// Interrupts (RI5CY vectored, gap8/SDK_RUNTIME.md 5): the event unit tells the core its IRQ
+  /// lines (buffer & IRQ mask) whenever they change. The core takes the highest pending line at an
+  /// instruction boundary when mstatus.MIE is set: at run() entry, after the instruction during
+  /// which a line rose (the loop is cut short, never tested per instruction), or after the CSR
+  /// write or mret that set MIE. Taking IRQ n calls the acknowledge hook (the event unit clears
+  /// buffer bit n), then jumps to mtvec + 4n.
+  void set_irq_lines(uint32_t lines) {
+    hart_.mip = lines;
+    if (lines != 0 && (hart_.mstatus & isa::kMstatusMie)) {
+      irq_stop_ = true;
+      until_ = 0;
+    }
+  }
+  void set_irq_ack(std::function<void(unsigned irq)> f) { irq_ack_ = std::move(f); }
+  /// Interrupts taken so far.
+  uint64_t interrupts() const { return interrupts_; }
 
   /// Advances a sleeping core's clock to `cycle`, counting the gap as sleep.
   void sleep_until(uint64_t cycle);
@@ -139,6 +159,8 @@ class Core {
   void count_external(bool is_load, uint32_t cycles);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   void take_refund(const isa::DecodedInsn& d);
+  void take_interrupt();
+  bool irq_ready() const { return hart_.mip != 0 && (hart_.mstatus & isa::kMstatusMie) != 0; }
   [[noreturn]] void fault(const std::string& what) const;
 
   std::string name_;
@@ -157,6 +179,10 @@ class Core {
   bool at_access_ = false;     ///< run(..., stop_at_memory) returned in front of a data access
   uint32_t access_addr_ = 0;   ///< that access's address
   std::function<void()> wake_hook_;
+  std::function<void(unsigned)> irq_ack_;
+  uint64_t interrupts_ = 0;
+  bool irq_stop_ = false;        ///< run()'s loop was cut short for an interrupt
+  bool stop_requested_ = false;  ///< request_stop() was called during run()
 
   // Current code window: [code_base_, code_base_ + code_size_) maps onto code_slots_.
   uint32_t code_base_ = 0;

@@ -28,6 +28,12 @@ Gap8Soc::Gap8Soc(SocConfig config)
       fc_period_ps_(period_ps(config_.fc_mhz)),
       cl_period_ps_(period_ps(config_.cl_mhz)),
       stdout_(config_.stdout_sink ? config_.stdout_sink : StdoutDevice::Sink(write_to_stdout)),
+      polls_(config_.poll_limit_us * 1'000'000,
+             [this] { return next_timed_event_ps() == UINT64_MAX && cluster_->next_ready() == UINT64_MAX; }),
+      soc_eu_([this](uint64_t ps) { fc_eu_.levels_changed(ceil_div(ps, fc_period_ps_)); }),
+      fc_timer_(fc_period_ps_, [this](unsigned e, uint64_t ps) { fc_eu_.trigger(1, e, ceil_div(ps, fc_period_ps_)); }),
+      fll_(config_.fc_mhz, config_.cl_mhz),
+      pmu_([this](unsigned id, uint64_t ps) { soc_eu_.raise(id, ps); }),
       apb_soc_ctrl_([this](uint32_t status) { on_exit(status); }),
       udma_(config_.udma, l2_, kL2Base, config_.fc_mhz),
       fc_eu_("FC event unit", 1, 0, config_.cluster.wakeup_latency),
@@ -51,10 +57,13 @@ Gap8Soc::Gap8Soc(SocConfig config)
                       "FC icache control (alias)");
   fc_view_.map_ram(kL2Base, kL2Size, l2_, 0, lat.fc_l2, "L2");
   fc_view_.map_ram(kRomBase, kRomSize, rom_, 0, lat.fc_rom, "ROM");
-  fc_view_.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.fc_periph, "APB SoC control");
   fc_view_.map_device(kStdoutBase, kStdoutSize, stdout_, lat.fc_periph, "stdout");
   fc_view_.map_device(profile::kRegionBase, profile::kRegionSize, region_dev_, lat.fc_periph, "profile regions");
-  fc_view_.map_device(kUdmaBase, kUdmaSize, udma_, lat.fc_periph, "uDMA");
+  // The FC's own peripherals beside its event unit: the timer and the event unit's global view
+  // (SoC-event FIFO at +0x700), at 0x1B200000 and in the FC's 0x00200000 alias.
+  fc_view_.map_device(kFcTimer, kFcTimerSize, fc_timer_, lat.fc_eu, "FC timer");
+  fc_view_.map_device(kFcTimerAlias, kFcTimerSize, fc_timer_, lat.fc_eu, "FC timer (alias)");
+  fc_view_.map_device(kFcEuGlobalAlias, kFcEuGlobalSize, fc_eu_.global_view(), lat.fc_eu, "FC event unit (alias)");
   cluster_->map_into_external(fc_view_, lat.fc_l1);
   fc_view_.set_initiator({0, kFcHartId});
 
@@ -65,13 +74,44 @@ Gap8Soc::Gap8Soc(SocConfig config)
     v.map_device(kFcEuGlobal, kFcEuGlobalSize, fc_eu_.global_view(), lat.cl_soc, "FC event unit");
     v.map_ram(kL2Base, kL2Size, l2_, 0, lat.cl_l2, "L2");
     v.map_ram(kRomBase, kRomSize, rom_, 0, lat.cl_soc, "ROM");
-    v.map_device(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, lat.cl_soc, "APB SoC control");
     v.map_device(kStdoutBase, kStdoutSize, stdout_, lat.cl_soc, "stdout");
     v.map_device(profile::kRegionBase, profile::kRegionSize, region_dev_, lat.cl_soc, "profile regions");
     region_dev_.attach(static_cast<int>(c) + 1, &cluster_->core(c), &v);
-    v.map_device(kUdmaBase, kUdmaSize, udma_, lat.cl_soc, "uDMA");
     cluster_->core(c).hart().illegal_traps = config_.illegal_traps;
   }
+
+  // The SoC peripherals (0x1A100000...), in every view, through the unmodelled-register report
+  // and the stuck-polling detector (sim/soc/peripheral_report.hpp).
+  report_.set_sink(config_.diagnostic_sink ? config_.diagnostic_sink : [](const std::string& m) {
+    std::fprintf(stderr, "gap8sim: warning: %s\n", m.c_str());
+  });
+  report_.set_fatal(config_.strict_periph);
+  report_.set_pc_of([this](const memory::Initiator& who) { return pc_of(who); });
+  auto clock = [this](const memory::Initiator& who) { return now_ps(who); };
+  fll_.set_report(&report_);
+  pmu_.set_report(&report_);
+  pmu_.set_clock(clock);
+  soc_eu_.set_report(&report_);
+  soc_eu_.set_clock(clock);
+  fc_timer_.set_report(&report_);
+  fc_timer_.set_clock(clock);
+  fc_timer_.set_on_activity([this] { fc_->request_stop(); });
+  apb_soc_ctrl_.set_report(&report_);
+  apb_soc_ctrl_.set_clock(clock);
+  apb_soc_ctrl_.set_soc_event([this](unsigned id, uint64_t ps) { soc_eu_.raise(id, ps); });
+  map_watched(kFllBase, kFllSize, fll_, "FLL", Fll::reg_names());
+  map_unmodelled(kGpioBase, kBlockSize, "GPIO", gpio_reg_names());
+  map_watched(kUdmaBase, kUdmaSize, udma_, "uDMA", {});
+  map_watched(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, "APB SoC control", ApbSocCtrl::reg_names());
+  map_unmodelled(kPwmBase, kBlockSize, "PWM", pwm_reg_names());
+  map_watched(kSocEuBase, kBlockSize, soc_eu_, "SoC event generator", SocEventGenerator::reg_names());
+  map_watched(kPmuBase, kPmuSize, pmu_, "PMU", Pmu::reg_names());
+  map_unmodelled(kRtcBase, kBlockSize, "RTC", rtc_reg_names());
+  map_unmodelled(kEfuseBase, kBlockSize, "eFuse", efuse_reg_names());
+
+  // The FC's SoC-event FIFO keeps event 27 asserted while it holds ids.
+  fc_eu_.set_level_events([this] { return soc_eu_.fifo_empty() ? 0u : 1u << cluster::event::kSocEvent; });
+  fc_eu_.set_soc_fifo([this] { return soc_eu_.pop(); });
 
   for (memory::ICache* ic : {&fc_icache_, &cluster_->icache()}) {
     ic->add_cacheable(kL2Base, kL2Size);
@@ -81,11 +121,16 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_->set_icache(&fc_icache_);
   fc_->hart().illegal_traps = config_.illegal_traps;
   fc_eu_.attach({fc_.get()});
+  fc_->set_irq_ack([this](unsigned irq) { fc_eu_.acknowledge(0, irq); });
   region_dev_.attach(0, fc_.get(), &fc_view_);
 
   // Clock-domain crossings: the FC's clock in cluster cycles and back.
   cluster_->set_external_clock([this] { return fc_ps() / cl_period_ps_; });
   cluster_->set_on_activity([this] { fc_->request_stop(); });
+  // A cluster core waking the FC (an event to the FC's unit) while the cluster runs alone: the
+  // cluster yields, so the FC runs from its wake-up time instead of after the cluster's whole
+  // slice (which, with the FC asleep, extends to the end of the run).
+  fc_->set_wake_hook([this] { cluster_->stop(); });
   fc_eu_.set_external_clock([this] { return ceil_div(cl_ps(), fc_period_ps_); });
 
   // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 in the
@@ -97,12 +142,9 @@ Gap8Soc::Gap8Soc(SocConfig config)
   cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle) { fc_eu_.trigger(1, cluster::event::kDma0, cl_to_fc(cycle)); },
                        [this] { fc_->block(); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
 
-  // The micro-DMA: SoC events reach the FC as event 27 (the SoC event generator reduced to one
-  // line: every uDMA event is forwarded, no FIFO of event ids is modelled).
+  // The micro-DMA: its events go through the SoC event generator (FC mask, FIFO, event 27).
   udma_.set_clock([this](const memory::Initiator& who) { return now_ps(who); });
-  udma_.set_soc_event([this](unsigned, uint64_t ps) {
-    fc_eu_.trigger(1, cluster::event::kSocEvent, ceil_div(ps, fc_period_ps_));
-  });
+  udma_.set_soc_event([this](unsigned id, uint64_t ps) { soc_eu_.raise(id, ps); });
   udma_.set_on_activity([this] { fc_->request_stop(); });
   if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
   if (config_.uart_path.empty()) {
@@ -118,6 +160,28 @@ uint64_t Gap8Soc::now_ps(const memory::Initiator& who) const {
   if (who.core_index >= 1 && static_cast<unsigned>(who.core_index) <= cluster_->cores())
     return cluster_->core(static_cast<unsigned>(who.core_index - 1)).cycle() * cl_period_ps_;
   return fc_ps();
+}
+
+uint32_t Gap8Soc::pc_of(const memory::Initiator& who) const {
+  if (who.core_index >= 1 && static_cast<unsigned>(who.core_index) <= cluster_->cores())
+    return cluster_->core(static_cast<unsigned>(who.core_index - 1)).hart().pc;
+  return who.core_index == 0 ? fc_->hart().pc : 0;
+}
+
+void Gap8Soc::map_watched(uint32_t base, uint32_t size, memory::Device& dev, const std::string& block,
+                          const std::vector<RegName>& names) {
+  wrappers_.push_back(std::make_unique<WatchedDevice>(dev, base, block, names, report_, polls_,
+                                                      [this](const memory::Initiator& who) { return now_ps(who); }));
+  fc_view_.map_device(base, size, *wrappers_.back(), config_.latency.fc_periph, block);
+  for (unsigned c = 0; c < cluster_->cores(); ++c)
+    cluster_->view(c).map_device(base, size, *wrappers_.back(), config_.latency.cl_soc, block);
+}
+
+void Gap8Soc::map_unmodelled(uint32_t base, uint32_t size, const std::string& block, const std::vector<RegName>& names) {
+  wrappers_.push_back(std::make_unique<UnmodelledBlock>(block, base, names, report_));
+  fc_view_.map_device(base, size, *wrappers_.back(), config_.latency.fc_periph, block);
+  for (unsigned c = 0; c < cluster_->cores(); ++c)
+    cluster_->view(c).map_device(base, size, *wrappers_.back(), config_.latency.cl_soc, block);
 }
 
 Gap8Soc::~Gap8Soc() {
@@ -165,9 +229,10 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
                                    fc.hart().pc));
     uint64_t cl_next = cl.next_ready();
     bool cl_active = cl_next != UINT64_MAX;
-    // Timed events of the SoC (uDMA transfer ends): the earliest one is handled once every active
-    // domain has reached it; when every core sleeps, time jumps to it.
-    uint64_t t_ev = udma_.next_event_ps();
+    // Timed events of the SoC (uDMA transfer ends, FC timer matches): the earliest one is handled
+    // once every active domain has reached it; when every core sleeps, time jumps to it (a timer
+    // wait of a second costs no host time).
+    uint64_t t_ev = next_timed_event_ps();
     if (!fc_active && !cl_active && t_ev == UINT64_MAX) deadlock();
     uint64_t t_fc = fc_active ? fc_ps() : UINT64_MAX;
     uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_next * cl_period_ps_) : UINT64_MAX;
@@ -177,6 +242,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     }
     if (t_ev <= std::min(t_fc, t_cl)) {
       udma_.advance(t_ev);
+      fc_timer_.advance(t_ev);
       continue;
     }
     if (fc_active && (!cl_active || t_fc <= t_cl)) {

@@ -11,8 +11,10 @@
 // woken at the exact time of the event that wakes it.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +30,12 @@
 #include "sim/elf_loader.hpp"
 #include "sim/profile/region_device.hpp"
 #include "sim/soc/apb_soc_ctrl.hpp"
+#include "sim/soc/fc_timer.hpp"
+#include "sim/soc/fll.hpp"
 #include "sim/soc/memory_map.hpp"
+#include "sim/soc/peripheral_report.hpp"
+#include "sim/soc/pmu.hpp"
+#include "sim/soc/soc_event_generator.hpp"
 #include "sim/soc/stdout_device.hpp"
 
 namespace gap8::soc {
@@ -47,6 +54,13 @@ struct SocConfig {
   dma::UdmaConfig udma;            ///< the micro-DMA and its HyperBus memories (dma/udma.hpp)
   std::string flash_path;          ///< loaded at the start of the HyperFlash (empty: erased flash)
   std::string uart_path;           ///< where UART TX bytes go (empty: the process's stdout)
+  /// SoC peripherals (issue 11): an access to a register gap8sim does not model is reported once
+  /// (strict_periph: it stops the run, exit 70); a core polling one register unchanged for longer
+  /// than poll_limit_us of simulated time while nothing is pending stops the run (exit 71).
+  bool strict_periph = false;
+  uint64_t poll_limit_us = 100'000;
+  /// Where those reports go (default: stderr, "gap8sim: warning: ...").
+  std::function<void(const std::string&)> diagnostic_sink;
 };
 
 enum class StopReason { kExit, kCycleLimit };
@@ -85,6 +99,12 @@ class Gap8Soc {
   /// The profiler's region markers (sim/profile/region_device.hpp); a profiler listens here.
   profile::RegionDevice& region_device() { return region_dev_; }
   dma::Udma& udma() { return udma_; }
+  SocEventGenerator& soc_events() { return soc_eu_; }
+  FcTimer& fc_timer() { return fc_timer_; }
+  ApbSocCtrl& apb_soc_ctrl() { return apb_soc_ctrl_; }
+  Fll& fll() { return fll_; }
+  Pmu& pmu() { return pmu_; }
+  PeripheralReport& peripheral_report() { return report_; }
 
   void set_tracer(sim::Tracer* t);
 
@@ -94,6 +114,12 @@ class Gap8Soc {
   uint64_t fc_ps() const { return fc_->cycle() * fc_period_ps_; }
   uint64_t cl_ps() const { return cluster_->now() * cl_period_ps_; }
   uint64_t now_ps(const memory::Initiator& who) const;
+  uint32_t pc_of(const memory::Initiator& who) const;
+  uint64_t next_timed_event_ps() const { return std::min(udma_.next_event_ps(), fc_timer_.next_event_ps()); }
+  /// Maps a SoC register block into every view through the report and the poll detector.
+  void map_watched(uint32_t base, uint32_t size, memory::Device& dev, const std::string& block,
+                   const std::vector<RegName>& names);
+  void map_unmodelled(uint32_t base, uint32_t size, const std::string& block, const std::vector<RegName>& names);
   [[noreturn]] void deadlock() const;
 
   SocConfig config_;
@@ -104,6 +130,13 @@ class Gap8Soc {
   memory::Ram rom_{"ROM", kRomSize};
   std::vector<std::unique_ptr<sim::DecodeCache>> code_caches_;
   StdoutDevice stdout_;
+  PeripheralReport report_;
+  PollDetector polls_;
+  SocEventGenerator soc_eu_;
+  FcTimer fc_timer_;
+  Fll fll_;
+  Pmu pmu_;
+  std::vector<std::unique_ptr<memory::Device>> wrappers_;
   ApbSocCtrl apb_soc_ctrl_;
   profile::RegionDevice region_dev_;
   dma::Udma udma_;

@@ -16,6 +16,9 @@ inline constexpr uint32_t kRomBase = 0x1A000000, kRomSize = 8 * 1024;
 inline constexpr uint32_t kClusterTcdmBase = 0x10000000, kClusterTcdmSize = 64 * 1024;
 
 inline constexpr uint32_t kSocPeriphBase = 0x1A100000;
+inline constexpr uint32_t kBlockSize = 0x1000;  ///< each SoC peripheral block (FACTS.md C)
+inline constexpr uint32_t kGpioBase = 0x1A101000, kPwmBase = 0x1A105000, kSocEuBase = 0x1A106000,
+                          kRtcBase = 0x1A108000, kEfuseBase = 0x1A109000;
 inline constexpr uint32_t kUdmaBase = 0x1A102000, kUdmaSize = 0x800;  ///< FACTS.md E
 inline constexpr uint32_t kApbSocCtrlBase = 0x1A104000, kApbSocCtrlSize = 0x1000;
 inline constexpr uint32_t kApbCoreStatus = 0xA0;  // CORESTATUS offset: the exit register
@@ -43,5 +46,7 @@ struct MemoryLatency {
 inline constexpr uint32_t kFcEuDemux = 0x1B204000, kFcEuDemuxAlias = 0x00204000, kFcEuDemuxSize = 0x400;
 inline constexpr uint32_t kFcIcacheCtrl = 0x1B201400, kFcIcacheCtrlAlias = 0x00201400, kFcIcacheCtrlSize = 0x400;
 inline constexpr uint32_t kFcEuGlobal = 0x1B200800, kFcEuGlobalSize = 0x800;
+inline constexpr uint32_t kFcEuGlobalAlias = 0x00200800;  ///< FC view: SoC-event FIFO at 0x00200F00
+inline constexpr uint32_t kFcTimer = 0x1B200400, kFcTimerAlias = 0x00200400, kFcTimerSize = 0x400;
 
 }  // namespace gap8::soc

@@ -58,9 +58,18 @@ static void gap8_udma_enqueue(uint32_t channel, uint32_t l2, uint32_t size)
 
 static void gap8_udma_wait_idle(uint32_t channel)
 {
-    /* Sleep on the SoC event until neither a transfer nor a shadow one is left. */
-    while (gap8_read32(channel + GAP8_UDMA_CFG) & (GAP8_UDMA_CFG_EN | GAP8_UDMA_CFG_CLEAR))
-        gap8_evt_wait_clear(1u << GAP8_EVT_SOC);
+    /* Sleep on the SoC event until neither a transfer nor a shadow one is left.  Event 27 stays
+     * asserted while the FC's SoC-event FIFO holds ids, so the ids are popped (and dropped: the
+     * channel's CFG tells what ended) before the event is cleared. */
+    while (gap8_read32(channel + GAP8_UDMA_CFG) & (GAP8_UDMA_CFG_EN | GAP8_UDMA_CFG_CLEAR)) {
+        uint32_t old = gap8_read32(GAP8_EU_MASK);
+        gap8_write32(GAP8_EU_MASK, 1u << GAP8_EVT_SOC);
+        gap8_elw(GAP8_EU_EVENT_WAIT);
+        gap8_write32(GAP8_EU_MASK, old);
+        while (gap8_read32(GAP8_FC_SOC_FIFO) & 0x80000000u)
+            ;
+        gap8_write32(GAP8_EU_BUFFER_CLEAR, 1u << GAP8_EVT_SOC);
+    }
 }
 
 void gap8_hyper_read(uint32_t l3, void *l2, uint32_t size)

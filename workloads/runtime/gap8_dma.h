@@ -62,6 +62,7 @@ static inline uint32_t gap8_dma_status(void) { return gap8_read32(gap8_dma_base(
 #define GAP8_HYPER_EXT_ADDR    (GAP8_UDMA_PERIPH(GAP8_UDMA_ID_HYPER) + 0x20u)
 #define GAP8_HYPER_FLASH_BASE  0x01000000u /* SDK REG_MBR1; HyperRAM at 0 */
 #define GAP8_EVT_SOC           27u         /* FC event unit: SoC event */
+#define GAP8_FC_SOC_FIFO       0x00200F00u /* FC's SoC-event FIFO: a read pops (1 << 31) | id, 0 if empty */
 
 /* Enables peripheral p's clock (required before its first transfer). */
 void gap8_udma_enable(unsigned p);

@@ -1,0 +1,78 @@
+// The FC timer at 0x1B200400 (alias 0x00200400): timer_v2 (SDK archi timer/timer_v2.h; gap8/
+// SDK_RUNTIME.md 2 "__rt_time_init", 5 item 4), two 32-bit counters LO and HI.
+//
+// Registers: CFG_LO/HI +0x00/+0x04, CNT_LO/HI +0x08/+0x0C, CMP_LO/HI +0x10/+0x14,
+// START_LO/HI +0x18/+0x1C (a write enables), RESET_LO/HI +0x20/+0x24 (a write zeroes the counter).
+// CFG bits: 0 enable, 1 reset (self-clearing), 2 IRQ enable, 3 input-event mask (stored), 4 mode
+// (compare-clear: the counter restarts at 0 on a match), 5 one-shot (the match disables the
+// timer), 6 prescaler enable, 7 clock source (1 = the 32,768 Hz reference clock, 0 = the SoC/FC
+// clock), [15:8] prescaler (divide by value + 1), 31 cascade (64-bit mode: not modelled, reported).
+//
+// A counter with IRQ enable set raises FC event-unit event 10 (LO) or 11 (HI) when it becomes
+// equal to its compare value (IRQ 11 is the runtime's timer interrupt). The counters are computed
+// from simulated time when read, so nothing runs per tick: next_event_ps() tells the SoC run loop
+// the time of the next match, and when every core sleeps time jumps there (a 1-second wait costs
+// no host time). Reference-clock edge k is at ceil(k * 10^12 / 32768) ps.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "memory/device.hpp"
+#include "sim/soc/peripheral_report.hpp"
+
+namespace gap8::soc {
+
+inline constexpr uint64_t kRefClockHz = 32768;  ///< GAP8's reference clock (SDK_RUNTIME.md 2: one tick = 30.5 us)
+
+class FcTimer final : public memory::Device {
+ public:
+  /// fc_period_ps: the SoC clock the timer counts when the reference clock is not selected.
+  /// event(e, ps): FC event-unit event e (10 or 11) at time ps.
+  FcTimer(uint64_t fc_period_ps, std::function<void(unsigned e, uint64_t ps)> event)
+      : fc_period_ps_(fc_period_ps), event_(std::move(event)) {}
+
+  const char* name() const override { return "FC timer"; }
+  uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
+  void write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) override;
+
+  void set_clock(std::function<uint64_t(const memory::Initiator&)> now_ps) { now_ps_ = std::move(now_ps); }
+  void set_report(PeripheralReport* r) { report_ = r; }
+  /// Called when a match is (re)scheduled, so that the run loop does not run past it.
+  void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
+
+  /// The next compare match in ps, or UINT64_MAX.
+  uint64_t next_event_ps() const;
+  /// Handles every match at or before ps.
+  void advance(uint64_t ps);
+  /// Counter h (0 = LO, 1 = HI) at time ps.
+  uint32_t counter(unsigned h, uint64_t ps) const;
+  uint64_t matches(unsigned h) const { return halves_[h].matches; }
+
+  static const std::vector<RegName>& reg_names();
+
+ private:
+  struct Half {
+    uint32_t cfg = 0, cmp = 0;
+    uint32_t cnt_base = 0;   ///< counter value at edge base_edge
+    uint64_t base_edge = 0;  ///< source-clock edge index of the last rebase
+    uint64_t next_ps = UINT64_MAX;
+    uint64_t matches = 0;
+  };
+  uint64_t edges(const Half& h, uint64_t ps) const;
+  uint64_t edge_ps(const Half& h, uint64_t edge) const;
+  uint32_t divider(const Half& h) const;
+  void rebase(Half& h, uint64_t ps, uint32_t value);
+  void reschedule(Half& h);
+
+  uint64_t fc_period_ps_;
+  std::function<void(unsigned, uint64_t)> event_;
+  std::function<uint64_t(const memory::Initiator&)> now_ps_;
+  std::function<void()> on_activity_;
+  PeripheralReport* report_ = nullptr;
+  std::array<Half, 2> halves_{};
+};
+
+}  // namespace gap8::soc
