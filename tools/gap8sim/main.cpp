@@ -117,6 +117,11 @@ int run(int argc, char** argv) {
       ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
       ("flash", po::value<std::string>(), "load FILE at the start of the 64 MB HyperFlash (uDMA HyperBus)")
       ("uart", po::value<std::string>(), "write the UART's TX bytes to FILE (default: stdout)")
+      // GAP8 SDK programs (issue 11: sim/soc/peripheral_report.hpp)
+      ("strict-periph", "stop the run (exit 70) at an access to a peripheral register gap8sim does not model "
+       "(default: report each once)")
+      ("poll-limit-ms", po::value<double>()->default_value(100.0),
+       "a core polling one register unchanged this long (simulated) with nothing pending is stuck (exit 71)")
       ("timing", po::value<std::vector<std::string>>(&timing_overrides)->composing(),
        "override a timing parameter: NAME=VALUE (see --list-timing)")
       ("list-timing", "print the timing parameters with their values and sources, then exit")
@@ -186,6 +191,14 @@ int run(int argc, char** argv) {
   cfg.illegal_traps = vm.count("trap-illegal") != 0;
   if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
   if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
+  cfg.strict_periph = vm.count("strict-periph") != 0;
+  if (double ms = vm["poll-limit-ms"].as<double>(); !(ms > 0)) {
+    spdlog::error("--poll-limit-ms must be positive");
+    return static_cast<int>(ExitCode::kUsage);
+  } else {
+    cfg.poll_limit_us = static_cast<uint64_t>(ms * 1000.0);
+  }
+  cfg.diagnostic_sink = [](const std::string& m) { spdlog::warn("{}", m); };
 
   if (!junit_path.empty() && budget_path.empty()) {
     spdlog::error("--junit needs --budget");

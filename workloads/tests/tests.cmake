@@ -27,3 +27,10 @@ gap8_test(sdk_boot         EXIT 0       SOURCES sdk_boot.c sdk_isr.S)
 gap8_test(sdk_events       EXIT 0       SOURCES sdk_events.c sdk_isr.S)
 gap8_test(sdk_timer        EXIT 0       SOURCES sdk_timer.c sdk_isr.S)
 gap8_test(sdk_irq          EXIT 0       SOURCES sdk_irq.c sdk_isr.S)
+# Reported once per register, in order: the stderr starts with the PADIN line, the PADDIR one follows.
+gap8_test(sdk_unmodelled   EXIT 0       SOURCES sdk_unmodelled.c
+          STDERR "^gap8sim: warning: load of GPIO register PADIN \\(0x1a101004\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled, reads 0.gap8sim: warning: store of GPIO register PADDIR \\(0x1a101000, value 0x000000ff\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled, ignored.$")
+gap8_test(sdk_unmodelled_strict EXIT 70 SOURCES sdk_unmodelled.c ARGS --strict-periph
+          STDERR "load of GPIO register PADIN \\(0x1a101004\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled \\(--strict-periph\\)")
+gap8_test(sdk_stuck_poll   EXIT 71      SOURCES sdk_stuck_poll.c ARGS --poll-limit-ms 2
+          STDERR "stuck polling: core FC at PC 0x1c[0-9a-f]+ reads PMU register DLC_IFR \\(0x1a107010\\) = 0x00000000, unchanged for 2.0[0-9]+ ms")
