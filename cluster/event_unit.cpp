@@ -54,7 +54,7 @@ unsigned EventUnit::local_core(const memory::Initiator& who) const {
   return static_cast<unsigned>(c);
 }
 
-uint64_t EventUnit::now_of(unsigned core) const { return cores_[core]->cycle(); }
+uint64_t EventUnit::now_of(unsigned core) const { return cores_[core] != nullptr ? cores_[core]->cycle() : 0; }
 
 void EventUnit::update(unsigned c) {
   CoreRegs& r = cores_state_[c];
@@ -82,6 +82,7 @@ void EventUnit::deliver(unsigned c, uint32_t bits, uint64_t cycle) {
 
 void EventUnit::try_wake(unsigned c, uint64_t cycle) {
   CoreRegs& r = cores_state_[c];
+  if (cores_[c] == nullptr) return;  // not attached (a unit tested alone)
   bool ready = false;
   switch (r.wait) {
     case Wait::kNone:
