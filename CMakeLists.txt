@@ -47,6 +47,7 @@ add_library(libgap8sim STATIC
   cluster/tcdm_interconnect.cpp
   dma/mchan.cpp
   dma/udma.cpp
+  dma/udma_streams.cpp
   isa/decoder.cpp
   isa/formats.cpp
   isa/hart.cpp

@@ -17,7 +17,8 @@ constexpr uint32_t kPeriphSize = 0x80, kClockGate = 0x780, kEventIn = 0x784;
 constexpr uint32_t kCfgContinuous = 1u << 0, kCfgEn = 1u << 4, kCfgClear = 1u << 5;
 constexpr const char* kPeriphNames[] = {"LVDS", "SPIM0", "SPIM1", "HyperBus", "UART", "I2C0", "I2C1",
                                         "L2 copy", "I2S", "CPI"};
-bool modelled(unsigned p) { return p == Udma::kHyper || p == Udma::kUart || p == Udma::kMemcpy; }
+bool modelled(unsigned p) { return p != 0 && p != 8; }  // all but LVDS and I2S
+constexpr uint32_t kCpiEnable = 1u << 31;
 uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 }  // namespace
 
@@ -86,7 +87,7 @@ uint32_t Udma::read(uint32_t offset, unsigned size, const memory::Initiator&) {
   }
   unsigned idx = (r - 0x20) / 4;
   if (idx >= ph.regs.size()) unmodelled(offset, size, false);
-  if (p == kUart && r == 0x20) return 0;  // STATUS: never busy from the program's side
+  if ((p == kUart || p == kI2c0 || p == kI2c1) && r == 0x20) return 0;  // STATUS: never busy
   return ph.regs[idx];
 }
 
@@ -125,7 +126,17 @@ void Udma::write(uint32_t offset, uint32_t value, unsigned size, const memory::I
   }
   unsigned idx = (r - 0x20) / 4;
   if (idx >= ph.regs.size()) unmodelled(offset, size, true);
+  uint32_t old = ph.regs[idx];
   ph.regs[idx] = value;
+  if (p == kCpi && idx == 0 && (value & kCpiEnable) && !(old & kCpiEnable) && ph.ch[0].active) {
+    schedule(p, 0, now_ps_ ? now_ps_(who) : 0);  // the interface starts: an armed frame comes
+    if (on_activity_) on_activity_();
+  }
+}
+
+void Udma::spim_data(unsigned i, const uint8_t* p, size_t n) {
+  if (spim_sink_) spim_sink_(std::string_view(reinterpret_cast<const char*>(p), n));
+  (void)i;
 }
 
 uint8_t* Udma::ext_memory(unsigned p, unsigned rx_tx, const Transfer& t) {
@@ -162,7 +173,10 @@ void Udma::enqueue(unsigned p, unsigned rx_tx, uint64_t now) {
   if (t.size >= (1u << 20)) fault(p, rx_tx, t, now, "size beyond the 1 MB limit of the SIZE register");
   if (t.saddr < l2_base_ || uint64_t{t.saddr - l2_base_} + t.size > l2_.size())
     fault(p, rx_tx, t, now, "SADDR range is not in L2");
-  if (p != kUart) ext_memory(p, rx_tx, t);  // checks the far end now, not at the end
+  if (p == kHyper || p == kMemcpy) ext_memory(p, rx_tx, t);  // checks the far end now, not at the end
+  if (p == kCpi && rx_tx == 1) fault(p, rx_tx, t, now, "the CPI camera interface has no TX channel");
+  if (p == kCpi && camera_.frames.empty())
+    fault(p, rx_tx, t, now, "no camera frames: give them with --camera FRAME.pgm ...");
   if (c.active && c.shadow) fault(p, rx_tx, t, now, "queue overflow (a transfer runs and one waits)");
   if (c.active) {
     c.shadow = t;
@@ -181,6 +195,11 @@ uint64_t Udma::duration_ps(unsigned p, const Transfer& t) const {
       uint64_t div = (periph_[p].regs[1] >> 16) + 1;
       return uint64_t{t.size} * 10 * div * soc_period_ps_;
     }
+    case kSpim0: case kSpim1: return static_cast<uint64_t>(std::llround(t.size * 8 * 1e6 / config_.spim_mhz));
+    case kI2c0: case kI2c1: return static_cast<uint64_t>(std::llround(t.size * 9 * 1e9 / config_.i2c_khz));
+    case kCpi:
+      return static_cast<uint64_t>(
+          std::llround(double{CameraFrames::kWidth * CameraFrames::kHeight} * 1e6 / config_.cpi_mhz));
     default: return ceil_div(t.size, config_.memcpy_bytes_per_cycle) * soc_period_ps_;
   }
 }
@@ -193,6 +212,15 @@ void Udma::schedule(unsigned p, unsigned rx_tx, uint64_t now) {
   t.start_ps = start;
   if (p == kUart && rx_tx == 0) {
     t.end_ps = UINT64_MAX;  // no input ever arrives
+    return;
+  }
+  if (serial(p) && rx_tx == 0) {
+    // Bytes come back as the TX stream's reads are sent: ends when enough have (see complete()).
+    t.end_ps = rx_avail_[p] >= t.size ? start : UINT64_MAX;
+    return;
+  }
+  if (p == kCpi && !(ph.regs[0] & kCpiEnable)) {
+    t.end_ps = UINT64_MAX;  // waits for the interface to be enabled
     return;
   }
   t.end_ps = start + duration_ps(p, t);
@@ -211,8 +239,28 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
   Channel& c = periph_[p].ch[rx_tx];
   Transfer t = *c.active;
   uint8_t* l2 = l2_.data() + (t.saddr - l2_base_);
+  unsigned extra_event = 0;
   if (p == kUart) {
     if (uart_) uart_(std::string_view(reinterpret_cast<const char*>(l2), t.size));
+  } else if (serial(p) && rx_tx == 1) {
+    spim_eot_ = 0;
+    uint64_t rx = (p == kSpim0 || p == kSpim1) ? spim_[p - kSpim0].feed(l2, t.size) : i2c_[p - kI2c0].feed(l2, t.size);
+    if (spim_eot_ != 0) extra_event = kSpimEotEvent + spim_eot_;  // 1 + index: 23 for SPIM1 is 22 + 1
+    rx_avail_[p] += rx;
+    Channel& rxc = periph_[p].ch[0];
+    if (rxc.active && rxc.active->end_ps == UINT64_MAX && rx_avail_[p] >= rxc.active->size)
+      rxc.active->end_ps = t.end_ps;
+  } else if (serial(p)) {
+    std::memset(l2, 0, t.size);  // what the bus returns: zeros
+    l2_.note_store(t.saddr - l2_base_, t.size);
+    rx_avail_[p] -= t.size;
+  } else if (p == kCpi) {
+    const std::vector<uint8_t>& f =
+        camera_.frames[std::min<size_t>(static_cast<size_t>(frames_delivered_), camera_.frames.size() - 1)];
+    uint32_t n = std::min<uint32_t>(t.size, static_cast<uint32_t>(f.size()));
+    std::memcpy(l2, f.data(), n);
+    l2_.note_store(t.saddr - l2_base_, n);
+    ++frames_delivered_;
   } else {
     uint8_t* far = ext_memory(p, rx_tx, t);
     bool to_l2 = rx_tx == 0;
@@ -236,6 +284,7 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
     schedule(p, rx_tx, t.end_ps);
   }
   if (soc_event_) soc_event_(2 * p + rx_tx, t.end_ps);
+  if (extra_event != 0 && soc_event_) soc_event_(extra_event - 1, t.end_ps);
 }
 
 void Udma::advance(uint64_t ps) {

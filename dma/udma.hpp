@@ -17,6 +17,15 @@
 //   4 UART: TX bytes go to a sink (stdout or a file); SETUP +0x24 ([31:16] clock divider) sets
 //     the bit time to (div + 1) SoC cycles, 10 bits per byte; STATUS +0x20 reads 0. An RX
 //     transfer never completes (there is no input).
+//   1, 2 SPIM0/1: the TX channel carries the SPI command stream (dma/udma_streams.hpp); payload bytes
+//     go to the SPIM sink (--spim FILE), an EOT command with its event bit raises SoC event 22 + n;
+//     RX_DATA bits come back as zeros on the RX channel. TX time: 8 bits per byte at spim_mhz.
+//   5, 6 I2C0/1: the TX channel carries I2C commands; writes are accepted, reads come back as zeros
+//     on the RX channel; STATUS (+0x20) reads 0 (idle). TX time: 9 bits per byte at i2c_khz.
+//   9 CPI camera: CFG_GLOB +0x20 (bit 31 enables the interface), CFG_LL/UR/SIZE/FILTER +0x24..+0x30
+//     stored (slicing and filters not modelled). An RX transfer armed while the interface is enabled
+//     receives the next camera frame (--camera FRAME.pgm ..., 324 x 244 bytes; SIZE bytes of it) after
+//     one frame time at cpi_mhz, then raises SoC event 18 (2 x 9).
 //   7 L2 <-> L2 copy [U: gap8sim's layout]: DST_ADDR +0x20, SRC_ADDR +0x24. A TX transfer copies
 //     SIZE bytes from SADDR to DST_ADDR, an RX transfer from SRC_ADDR to SADDR.
 //
@@ -42,6 +51,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dma/udma_streams.hpp"
 #include "memory/device.hpp"
 #include "memory/ram.hpp"
 
@@ -53,6 +63,9 @@ struct UdmaConfig {
   double hyper_max_mhz = 125.0;         ///< ... at most 125 MHz (CALIBRATION.md: 250 MB/s ceiling)
   uint32_t hyper_latency_clk = 12;      ///< initial access latency per transfer, bus clocks [U]
   uint32_t memcpy_bytes_per_cycle = 4;  ///< L2 <-> L2 copy [U]
+  double spim_mhz = 2.0;    ///< SPI clock, 1 bit per clock (SDK_RUNTIME.md 1: the Crazyflie link at 2 MHz)
+  double i2c_khz = 100.0;   ///< I2C clock, 9 bits per byte (standard mode) [U: the runtime's divider is not decoded]
+  double cpi_mhz = 6.0;     ///< CPI pixel clock, one 8-bit pixel per clock [U: HM01B0 PCLK not documented here]
   uint32_t hyperram_size = 8u << 20;
   uint32_t hyperflash_size = 64u << 20;
 };
@@ -60,7 +73,9 @@ struct UdmaConfig {
 class Udma final : public memory::Device {
  public:
   static constexpr unsigned kPeriphs = 10;
-  static constexpr unsigned kHyper = 3, kUart = 4, kMemcpy = 7;
+  static constexpr unsigned kSpim0 = 1, kSpim1 = 2, kHyper = 3, kUart = 4, kI2c0 = 5, kI2c1 = 6, kMemcpy = 7,
+                            kCpi = 9;
+  static constexpr unsigned kSpimEotEvent = 22;  ///< SPIM n's end of transfer: SoC event 22 + n (FACTS.md E)
   static constexpr uint32_t kFlashBase = 0x01000000;  ///< EXT_ADDR of the HyperFlash (SDK REG_MBR1)
   using Sink = std::function<void(std::string_view)>;
 
@@ -78,6 +93,13 @@ class Udma final : public memory::Device {
   /// Called when a transfer is queued (the run loop must not sleep past its end).
   void set_on_activity(std::function<void()> f) { on_activity_ = std::move(f); }
   void set_uart_sink(Sink s) { uart_ = std::move(s); }
+  /// Where the SPIM masters' TX payload bytes go (the Crazyflie link of SDK programs).
+  void set_spim_sink(Sink s) { spim_sink_ = std::move(s); }
+  /// The frames the CPI camera delivers, one per RX transfer, in order, the last one repeated.
+  void set_camera(CameraFrames frames) { camera_ = std::move(frames); }
+  const CameraFrames& camera() const { return camera_; }
+  uint64_t frames_delivered() const { return frames_delivered_; }
+  uint64_t i2c_writes(unsigned i) const { return i2c_[i].writes(); }
 
   /// The earliest pending transfer end in ps, or UINT64_MAX.
   uint64_t next_event_ps() const;
@@ -139,6 +161,18 @@ class Udma final : public memory::Device {
   std::function<void(unsigned, uint64_t)> soc_event_;
   std::function<void()> on_activity_;
   Sink uart_;
+  Sink spim_sink_;
+  std::array<SpimStream, 2> spim_{SpimStream([this](const uint8_t* p, size_t n) { spim_data(0, p, n); },
+                                             [this] { spim_eot_ = 1; }),
+                                  SpimStream([this](const uint8_t* p, size_t n) { spim_data(1, p, n); },
+                                             [this] { spim_eot_ = 2; })};
+  std::array<I2cStream, 2> i2c_{};
+  std::array<uint64_t, kPeriphs> rx_avail_{};  ///< bytes the serial peripherals' RX channels may receive
+  unsigned spim_eot_ = 0;                      ///< set by an EOT during feed: 1 + SPIM index
+  CameraFrames camera_;
+  uint64_t frames_delivered_ = 0;
+  void spim_data(unsigned i, const uint8_t* p, size_t n);
+  bool serial(unsigned p) const { return p == kSpim0 || p == kSpim1 || p == kI2c0 || p == kI2c1; }
 };
 
 }  // namespace gap8::dma

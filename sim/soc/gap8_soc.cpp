@@ -147,6 +147,21 @@ Gap8Soc::Gap8Soc(SocConfig config)
   udma_.set_soc_event([this](unsigned id, uint64_t ps) { soc_eu_.raise(id, ps); });
   udma_.set_on_activity([this] { fc_->request_stop(); });
   if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
+  if (!config_.camera_paths.empty()) {
+    dma::CameraFrames frames;
+    for (const std::string& f : config_.camera_paths) frames.load(f);
+    udma_.set_camera(std::move(frames));
+  }
+  if (config_.spim_path == "-") {
+    udma_.set_spim_sink([this](std::string_view s) {
+      stdout_.flush();  // in program order with its printf output
+      write_to_stdout(s);
+    });
+  } else if (!config_.spim_path.empty()) {
+    spim_file_ = std::fopen(config_.spim_path.c_str(), "wb");
+    if (spim_file_ == nullptr) throw SimError(ExitCode::kUsage, "cannot write SPIM file " + config_.spim_path);
+    udma_.set_spim_sink([this](std::string_view s) { std::fwrite(s.data(), 1, s.size(), spim_file_); });
+  }
   if (config_.uart_path.empty()) {
     udma_.set_uart_sink(write_to_stdout);
   } else {
@@ -187,6 +202,7 @@ void Gap8Soc::map_unmodelled(uint32_t base, uint32_t size, const std::string& bl
 Gap8Soc::~Gap8Soc() {
   stdout_.flush();
   if (uart_file_ != nullptr) std::fclose(uart_file_);
+  if (spim_file_ != nullptr) std::fclose(spim_file_);
 }
 
 const sim::LoadedProgram& Gap8Soc::load(const std::string& elf_path) {

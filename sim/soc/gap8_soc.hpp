@@ -57,6 +57,8 @@ struct SocConfig {
   /// SoC peripherals (issue 11): an access to a register gap8sim does not model is reported once
   /// (strict_periph: it stops the run, exit 70); a core polling one register unchanged for longer
   /// than poll_limit_us of simulated time while nothing is pending stops the run (exit 71).
+  std::vector<std::string> camera_paths;  ///< PGM frames the CPI camera delivers, in order (--camera)
+  std::string spim_path;                  ///< where SPIM TX payload bytes go (--spim; "-": stdout; empty: dropped)
   bool strict_periph = false;
   uint64_t poll_limit_us = 100'000;
   /// Where those reports go (default: stderr, "gap8sim: warning: ...").
@@ -141,6 +143,7 @@ class Gap8Soc {
   profile::RegionDevice region_dev_;
   dma::Udma udma_;
   std::FILE* uart_file_ = nullptr;
+  std::FILE* spim_file_ = nullptr;
   cluster::EventUnit fc_eu_;
   memory::ICache fc_icache_;
   memory::ICacheCtrl fc_icache_ctrl_{fc_icache_};

@@ -118,6 +118,9 @@ int run(int argc, char** argv) {
       ("flash", po::value<std::string>(), "load FILE at the start of the 64 MB HyperFlash (uDMA HyperBus)")
       ("uart", po::value<std::string>(), "write the UART's TX bytes to FILE (default: stdout)")
       // GAP8 SDK programs (issue 11: sim/soc/peripheral_report.hpp)
+      ("camera", po::value<std::vector<std::string>>()->composing(),
+       "a camera frame for the CPI interface: a 324x244 8-bit PGM file; repeat the option for more frames, delivered in order (the last repeats)")
+      ("spim", po::value<std::string>(), "write the SPIM masters' TX payload bytes to FILE ('-': stdout)")
       ("strict-periph", "stop the run (exit 70) at an access to a peripheral register gap8sim does not model "
        "(default: report each once)")
       ("poll-limit-ms", po::value<double>()->default_value(100.0),
@@ -192,6 +195,8 @@ int run(int argc, char** argv) {
   if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
   if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
   cfg.strict_periph = vm.count("strict-periph") != 0;
+  if (vm.count("camera")) cfg.camera_paths = vm["camera"].as<std::vector<std::string>>();
+  if (vm.count("spim")) cfg.spim_path = vm["spim"].as<std::string>();
   if (double ms = vm["poll-limit-ms"].as<double>(); !(ms > 0)) {
     spdlog::error("--poll-limit-ms must be positive");
     return static_cast<int>(ExitCode::kUsage);

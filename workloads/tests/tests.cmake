@@ -34,3 +34,8 @@ gap8_test(sdk_unmodelled_strict EXIT 70 SOURCES sdk_unmodelled.c ARGS --strict-p
           STDERR "load of GPIO register PADIN \\(0x1a101004\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled \\(--strict-periph\\)")
 gap8_test(sdk_stuck_poll   EXIT 71      SOURCES sdk_stuck_poll.c ARGS --poll-limit-ms 2
           STDERR "stuck polling: core FC at PC 0x1c[0-9a-f]+ reads PMU register DLC_IFR \\(0x1a107010\\) = 0x00000000, unchanged for 2.0[0-9]+ ms")
+gap8_test(sdk_camera       EXIT 0       SOURCES sdk_camera.c sdk_isr.S
+          ARGS --spim - --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_22.pgm"
+               --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_1.pgm")
+gap8_test(sdk_camera_bad   EXIT 65      SOURCES sdk_unmodelled.c ARGS --camera "${CMAKE_CURRENT_LIST_DIR}/sdk_camera.c"
+          STDERR "camera frame [^ ]*sdk_camera.c: not a binary PGM \\(no P5 header\\)")
