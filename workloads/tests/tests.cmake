@@ -39,3 +39,5 @@ gap8_test(sdk_camera       EXIT 0       SOURCES sdk_camera.c sdk_isr.S
                --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_1.pgm")
 gap8_test(sdk_camera_bad   EXIT 65      SOURCES sdk_unmodelled.c ARGS --camera "${CMAKE_CURRENT_LIST_DIR}/sdk_camera.c"
           STDERR "camera frame [^ ]*sdk_camera.c: not a binary PGM \\(no P5 header\\)")
+gap8_test(sdk_readfs       EXIT 0       SOURCES sdk_readfs.c sdk_isr.S
+          ARGS --flash "${CMAKE_CURRENT_LIST_DIR}/sdk_readfs.img")
