@@ -53,11 +53,11 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
     raw[c]->set_irq_ack([this, c](unsigned irq) { eu_.acknowledge(c, irq); });
   // The DMA's channels 0..7 are the cores, channel 8 the FC (through set_fc_dma).
   dma_.set_clock([this](unsigned ch) { return ch < cores() ? cores_[ch]->cycle() : external_now(); });
-  dma_.set_notify([this](unsigned ch, uint32_t mask, uint64_t cycle) {
+  dma_.set_notify([this](unsigned ch, uint32_t mask, uint64_t cycle, unsigned e) {
     if (ch < cores())
-      eu_.trigger(mask & ((1u << cores()) - 1u), event::kDma0, cycle);
+      eu_.trigger(mask & ((1u << cores()) - 1u), e, cycle);
     else if (fc_dma_notify_)
-      fc_dma_notify_(cycle);
+      fc_dma_notify_(cycle, e);
   });
   dma_.set_backpressure(
       [this](unsigned ch) {

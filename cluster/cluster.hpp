@@ -79,9 +79,10 @@ class Cluster {
   dma::Mchan& dma() { return dma_; }
   /// The cluster DMA's view of the world outside the cluster (the SoC maps L2 into it).
   memory::AddressSpace& dma_view() { return dma_view_; }
-  /// The FC's side of the DMA: an FC-queued transfer ended at cluster cycle `cycle` (notify), the
+  /// The FC's side of the DMA: an FC-queued transfer ended at cluster cycle `cycle` (notify, with
+  /// the event: 8 for ELE, 9 for ILE), the
   /// FC's command store is back-pressured (block), or may be replayed at cluster cycle `cycle`.
-  void set_fc_dma(std::function<void(uint64_t)> notify, std::function<void()> block,
+  void set_fc_dma(std::function<void(uint64_t, unsigned)> notify, std::function<void()> block,
                   std::function<void(uint64_t)> wake) {
     fc_dma_notify_ = std::move(notify);
     fc_dma_block_ = std::move(block);
@@ -138,7 +139,7 @@ class Cluster {
   memory::AddressSpace dma_view_{"cluster DMA"};
   dma::Mchan dma_;
   TcdmInterconnect xbar_;
-  std::function<void(uint64_t)> fc_dma_notify_;
+  std::function<void(uint64_t, unsigned)> fc_dma_notify_;  ///< (cluster cycle, event 8 or 9)
   std::function<void()> fc_dma_block_;
   std::function<void(uint64_t)> fc_dma_wake_;
   uint64_t now_ = 0;

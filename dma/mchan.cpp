@@ -13,6 +13,7 @@ namespace gap8::dma {
 
 namespace {
 constexpr uint32_t kRegQueue = 0x0, kRegStatus = 0x4;
+constexpr unsigned kEventDone = 8, kEventIrq = 9;  // cluster/FC event-unit lines (FACTS.md D)
 constexpr uint32_t kCmdType = 1u << 16, kCmd2d = 1u << 18, kCmdEle = 1u << 19, kCmdIle = 1u << 20,
                    kCmdBle = 1u << 21;
 uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
@@ -290,9 +291,10 @@ bool Mchan::finish(uint64_t cycle) {
     uint64_t end = end_cycle(t);
     busy_counters_ &= ~(1u << t.counter);
     --channels_[t.channel].queued;
-    if (t.cmd.event && notify_) {
+    if ((t.cmd.event || t.cmd.irq) && notify_) {
       uint32_t mask = t.channel == kFcChannel ? 1u : (t.cmd.broadcast ? 0xFFu : 1u << t.channel);
-      notify_(t.channel, mask, end);
+      if (t.cmd.event) notify_(t.channel, mask, end, kEventDone);
+      if (t.cmd.irq) notify_(t.channel, mask, end, kEventIrq);  // ILE: the DMA IRQ line
     }
     queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
     any = true;

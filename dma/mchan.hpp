@@ -96,7 +96,8 @@ class Mchan {
   /// Time of the requesting masters in cluster cycles (core c's clock; the FC's clock converted).
   void set_clock(std::function<uint64_t(unsigned channel)> now) { now_of_ = std::move(now); }
   /// A transfer ended: raise `event` on the cores of core_mask (channel < 8) or tell the FC.
-  void set_notify(std::function<void(unsigned channel, uint32_t core_mask, uint64_t cycle)> f) {
+  /// event: 8 for a command with ELE, 9 (the DMA IRQ line, FACTS.md D) for one with ILE.
+  void set_notify(std::function<void(unsigned channel, uint32_t core_mask, uint64_t cycle, unsigned event)> f) {
     notify_ = std::move(f);
   }
   /// Back-pressure: block(channel) puts the requesting core to sleep during its store (it replays
@@ -202,7 +203,7 @@ class Mchan {
   uint64_t l2_free_ = 0;  ///< first cycle the L2 side is free
   Stats stats_;
   std::function<uint64_t(unsigned)> now_of_;
-  std::function<void(unsigned, uint32_t, uint64_t)> notify_;
+  std::function<void(unsigned, uint32_t, uint64_t, unsigned)> notify_;
   std::function<void()> on_activity_;
   std::function<void(unsigned)> block_;
   std::function<void(unsigned, uint64_t)> wake_;

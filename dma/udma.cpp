@@ -82,7 +82,7 @@ uint32_t Udma::read(uint32_t offset, unsigned size, const memory::Initiator&) {
       case 0x4: return c.active ? c.active->size : 0;  // bytes left: the data moves at the end
       case 0x8:
         return (c.cfg & 0x7u) | (c.active ? kCfgEn : 0u) | (c.shadow ? kCfgClear : 0u);
-      default: return 0;  // INTCFG
+      default: return c.intcfg;  // INTCFG: stored [U: its effect on GAP8 is not documented]
     }
   }
   unsigned idx = (r - 0x20) / 4;
@@ -121,7 +121,7 @@ void Udma::write(uint32_t offset, uint32_t value, unsigned size, const memory::I
         if (value & kCfgEn) enqueue(p, rx_tx, now);
         return;
       }
-      default: return;  // INTCFG: stored nowhere, no interrupts are modelled
+      default: c.intcfg = value; return;  // INTCFG: stored; interrupts come through the SoC events
     }
   }
   unsigned idx = (r - 0x20) / 4;

@@ -130,7 +130,7 @@ class Udma final : public memory::Device {
     uint64_t start_ps = 0, end_ps = UINT64_MAX;
   };
   struct Channel {
-    uint32_t saddr = 0, size = 0, cfg = 0;
+    uint32_t saddr = 0, size = 0, cfg = 0, intcfg = 0;
     std::optional<Transfer> active, shadow;
   };
   struct Periph {

@@ -139,7 +139,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   dv.map_ram(kL2Base, kL2Size, l2_, 0, 1, "L2");
   dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");
   auto cl_to_fc = [this](uint64_t cycle) { return ceil_div(cycle * cl_period_ps_, fc_period_ps_); };
-  cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle) { fc_eu_.trigger(1, cluster::event::kDma0, cl_to_fc(cycle)); },
+  cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle, unsigned e) { fc_eu_.trigger(1, e, cl_to_fc(cycle)); },
                        [this] { fc_->block(); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
 
   // The micro-DMA: its events go through the SoC event generator (FC mask, FIFO, event 27).

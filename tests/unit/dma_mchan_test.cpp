@@ -22,7 +22,9 @@ struct Fixture {
     ext.map_ram(kL2, l2.size(), l2, 0, 1, "L2");
     for (uint32_t i = 0; i < l2.size(); ++i) l2.data()[i] = static_cast<uint8_t>(i * 7 + 1);
     m = std::make_unique<Mchan>(cfg, ext, l1, kL1);
-    m->set_notify([this](unsigned, uint32_t mask, uint64_t c) { events.push_back({mask, c}); });
+    m->set_notify([this](unsigned, uint32_t mask, uint64_t c, unsigned e) {
+      if (e == 8) events.push_back({mask, c});
+    });
   }
   MchanCommand cmd(uint32_t size, bool ext2loc, uint32_t loc = kL1, uint32_t e = kL2) {
     MchanCommand c;
