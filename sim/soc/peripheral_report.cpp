@@ -36,8 +36,8 @@ void PeripheralReport::note_once(const std::string& key, const std::string& mess
   if (sink_) sink_(message);
 }
 
-void PollDetector::on_read(uint32_t addr, uint32_t value, const std::string& block, const char* reg,
-                           const std::string& core, uint32_t pc, uint64_t now_ps) {
+void PollDetector::on_read(uint32_t addr, uint32_t value, const std::string& block, const char* reg, int core,
+                           const std::string& name, uint32_t pc, uint64_t now_ps) {
   auto& mine = polls_[core];
   auto it = mine.find(addr);
   if (it == mine.end() || it->second.value != value || it->second.pc != pc) {
@@ -53,20 +53,20 @@ void PollDetector::on_read(uint32_t addr, uint32_t value, const std::string& blo
   throw SimError(ExitCode::kDeadlock,
                  fmt::format("stuck polling: core {} at PC 0x{:08x} reads {} register {} (0x{:08x}) = 0x{:08x}, "
                              "unchanged for {:.3f} ms of simulated time, and nothing pending can change it",
-                             core, pc, block, reg != nullptr ? reg : "?", addr, value,
+                             name, pc, block, reg != nullptr ? reg : "?", addr, value,
                              static_cast<double>(now_ps - it->second.since_ps) / 1e9));
 }
 
 uint32_t WatchedDevice::read(uint32_t offset, unsigned size, const memory::Initiator& who) {
   uint32_t v = inner_.read(offset, size, who);
   if (who.core_index >= 0)
-    polls_.on_read(base_ + offset, v, block_, find_reg_name(names_, offset & ~3u), report_.core_name(who),
-                   report_.pc_of(who), now_ps_(who));
+    polls_.on_read(base_ + offset, v, block_, find_reg_name(names_, offset & ~3u), who.core_index,
+                   report_.core_name(who), report_.pc_of(who), now_ps_(who));
   return v;
 }
 
 void WatchedDevice::write(uint32_t offset, uint32_t value, unsigned size, const memory::Initiator& who) {
-  polls_.on_write(report_.core_name(who));
+  polls_.on_write(who.core_index);
   inner_.write(offset, value, size, who);
 }
 

@@ -66,12 +66,13 @@ class PollDetector {
   /// running cluster core).
   PollDetector(uint64_t limit_ps, std::function<bool()> quiet) : limit_ps_(limit_ps), quiet_(std::move(quiet)) {}
   void set_limit_ps(uint64_t ps) { limit_ps_ = ps; }
-  /// A read of `addr` (named `reg` in `block`) by `who` at PC `pc`, time `now_ps`, returning value.
-  /// Throws SimError(kDeadlock) when the core is stuck polling it.
-  void on_read(uint32_t addr, uint32_t value, const std::string& block, const char* reg, const std::string& core,
-               uint32_t pc, uint64_t now_ps);
+  /// A read of `addr` (named `reg` in `block`) by core `core` (Initiator::core_index; `name` for the
+  /// message) at PC `pc`, time `now_ps`, returning value. Throws SimError(kDeadlock) when the core is
+  /// stuck polling it.
+  void on_read(uint32_t addr, uint32_t value, const std::string& block, const char* reg, int core,
+               const std::string& name, uint32_t pc, uint64_t now_ps);
   /// A write by core: it may be making progress; forget its polls.
-  void on_write(const std::string& core) { polls_.erase(core); }
+  void on_write(int core) { polls_.erase(core); }
 
  private:
   struct Poll {
@@ -81,7 +82,7 @@ class PollDetector {
   };
   uint64_t limit_ps_;
   std::function<bool()> quiet_;
-  std::map<std::string, std::map<uint32_t, Poll>> polls_;
+  std::map<int, std::map<uint32_t, Poll>> polls_;
 };
 
 /// A SoC register block seen through the report and the poll detector: forwards every access to

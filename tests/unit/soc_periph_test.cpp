@@ -181,16 +181,16 @@ TEST(Pmu, PctrlStartRaisesEvent37) {
 TEST(PollDetector, StuckOnlyWhenNothingIsPending) {
   bool quiet = false;
   PollDetector p(1'000'000, [&] { return quiet; });
-  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", "FC", 0x1C000100, 0);
-  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", "FC", 0x1C000100, 2'000'000);  // not quiet: restart
+  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 0);
+  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 2'000'000);  // not quiet: restart
   quiet = true;
-  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", "FC", 0x1C000100, 2'500'000);
-  p.on_write("FC");  // progress: forgotten
-  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", "FC", 0x1C000100, 4'000'000);
-  p.on_read(0x1A107010, 1, "PMU", "DLC_IFR", "FC", 0x1C000100, 4'600'000);  // the value changed
-  p.on_read(0x1A107010, 1, "PMU", "DLC_IFR", "FC", 0x1C000100, 5'500'000);
+  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 2'500'000);
+  p.on_write(0);  // progress: forgotten
+  p.on_read(0x1A107010, 0, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 4'000'000);
+  p.on_read(0x1A107010, 1, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 4'600'000);  // the value changed
+  p.on_read(0x1A107010, 1, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 5'500'000);
   try {
-    p.on_read(0x1A107010, 1, "PMU", "DLC_IFR", "FC", 0x1C000100, 5'600'001);
+    p.on_read(0x1A107010, 1, "PMU", "DLC_IFR", 0, "FC", 0x1C000100, 5'600'001);
     FAIL() << "not reported";
   } catch (const SimError& e) {
     EXPECT_EQ(e.code(), ExitCode::kDeadlock);
