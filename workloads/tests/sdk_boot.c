@@ -180,7 +180,12 @@ int main(void)
     REG(APB_CL_BYPASS) |= 1u << 14;
     REG(0x10201400u) = 0xFFFFFFFFu; /* cluster icache */
     CHECK(REG(APB_CL_BYPASS) == ((1u << 11) | (1u << 0) | (1u << 9) | (1u << 3) | (1u << 14)), 12);
-    printf("cluster: powered (events 35, 31, 35), FLL locked\n");
+    /* BOOT_ADDR[0..7] = 0x1C000000, FETCH_EN = 0xFF: the cores start at 0x1C000080 (_start), see a
+     * cluster id other than 32 and go to the cluster entry, where they sleep. */
+    for (unsigned c = 0; c < 8; ++c) REG(0x10200040u + 4 * c) = 0x1C000000u;
+    REG(0x10200008u) = 0xFF;
+    CHECK(REG(0x10200008u) == 0xFF && REG(0x1020005Cu) == 0x1C000000u, 15);
+    printf("cluster: powered (events 35, 31, 35), FLL locked, 8 cores fetching\n");
     CHECK(soc_irqs == 4 && bad_irqs == 0, 13);
     CHECK(REG(FC_SOC_FIFO) == 0, 14); /* empty */
     printf("irqs: soc %u, timer %u\n", (unsigned)soc_irqs, (unsigned)timer_irqs);
