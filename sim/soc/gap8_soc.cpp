@@ -133,8 +133,9 @@ Gap8Soc::Gap8Soc(SocConfig config)
   fc_->set_wake_hook([this] { cluster_->stop(); });
   fc_eu_.set_external_clock([this] { return ceil_div(cl_ps(), fc_period_ps_); });
 
-  // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 in the
-  // FC's event unit [U: the SDK's FC side polls STATUS]; its back-pressure blocks the FC.
+  // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 (ELE) or
+  // 9 (ILE, the DMA IRQ line) in the FC's event unit [U: the SDK's FC side polls STATUS]; its
+  // back-pressure blocks the FC.
   memory::AddressSpace& dv = cluster_->dma_view();
   dv.map_ram(kL2Base, kL2Size, l2_, 0, 1, "L2");
   dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");

@@ -1,6 +1,8 @@
 // The GAP8 SoC as gap8sim models it: memories, the fabric controller and its event unit, the
 // 8-core cluster, the peripherals, and the run loop that advances the two clock domains and ends a
-// simulation for the right reason.
+// simulation for the right reason. The SoC around the cores that GAP8 SDK programs need (FLLs,
+// APB SoC control, SoC event generator and FIFO, FC timer, PMU, interrupts, the uDMA's serial
+// peripherals and camera) is described in README.md "Running GAP8 SDK programs".
 //
 // This is the library's entry point: construct with a SocConfig, load() an ELF, run(). It throws
 // SimError subclasses for everything that is not a normal end (see sim/error.hpp).
@@ -8,7 +10,8 @@
 // Two clock domains (FC and cluster) share one simulated time in picoseconds. The domain that is
 // behind runs next, for at most sync_quantum_ps beyond the other, so that one domain sees the
 // other's stores and events at most one quantum late; a domain that sleeps costs nothing and is
-// woken at the exact time of the event that wakes it.
+// woken at the exact time of the event that wakes it. Timed SoC events (uDMA ends, FC timer
+// matches) cut the domains' slices; when every core sleeps, time jumps to the next one.
 #pragma once
 
 #include <algorithm>
