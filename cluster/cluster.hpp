@@ -79,9 +79,10 @@ class Cluster {
   dma::Mchan& dma() { return dma_; }
   /// The cluster DMA's view of the world outside the cluster (the SoC maps L2 into it).
   memory::AddressSpace& dma_view() { return dma_view_; }
-  /// The FC's side of the DMA: an FC-queued transfer ended at cluster cycle `cycle` (notify), the
+  /// The FC's side of the DMA: an FC-queued transfer ended at cluster cycle `cycle` (notify, with
+  /// the event: 8 for ELE, 9 for ILE), the
   /// FC's command store is back-pressured (block), or may be replayed at cluster cycle `cycle`.
-  void set_fc_dma(std::function<void(uint64_t)> notify, std::function<void()> block,
+  void set_fc_dma(std::function<void(uint64_t, unsigned)> notify, std::function<void()> block,
                   std::function<void(uint64_t)> wake) {
     fc_dma_notify_ = std::move(notify);
     fc_dma_block_ = std::move(block);
@@ -98,7 +99,11 @@ class Cluster {
   uint64_t powered_since() const { return powered_since_; }
   /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.
   uint64_t run_until(uint64_t until);
-  void stop() { stop_ = true; }
+  /// Makes run_until() return soon: the core running alone stops after its current instruction.
+  void stop() {
+    stop_ = true;
+    if (current_ != nullptr) current_->request_stop();
+  }
   /// True while some core is running (not sleeping, halted or off).
   bool any_running() const;
   /// The cycle at which the cluster must be re-run when nothing else happens: the earliest
@@ -137,7 +142,7 @@ class Cluster {
   memory::AddressSpace dma_view_{"cluster DMA"};
   dma::Mchan dma_;
   TcdmInterconnect xbar_;
-  std::function<void(uint64_t)> fc_dma_notify_;
+  std::function<void(uint64_t, unsigned)> fc_dma_notify_;  ///< (cluster cycle, event 8 or 9)
   std::function<void()> fc_dma_block_;
   std::function<void(uint64_t)> fc_dma_wake_;
   uint64_t now_ = 0;

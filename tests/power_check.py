@@ -82,12 +82,17 @@ elif WHAT == "scaling":
     a_f, a_h = dict(fast["activity"]), dict(hi["activity"])
     for d in (a_f, a_h):
         d.pop("cluster_powered_ps"), d.pop("hyperram_busy_ps")
-    check(a_f == a_h, f"doubled clocks change no event count: {a_f} vs {a_h}")
-    close(fast["time_s"], hi["time_s"] / 2, 1e-6, "half the time")
+    # Nearly the same counts: the FC and the cluster see each other's stores and events within one
+    # sync quantum, which is absolute time (1 us), so doubling both clocks changes where the
+    # cross-domain handshakes land by a few cycles (and the shared icache's order with them; see
+    # cluster/cluster.hpp). Seen: 7 of 145,516 cluster instructions. Energies follow within 1e-3.
+    for k in a_h:
+        close(a_f[k], a_h[k], 1e-3, f"doubled clocks: event count {k}")
+    close(fast["time_s"], hi["time_s"] / 2, 1e-3, "half the time")
     for k in ("soc_background", "cluster_background"):
-        close(c_f[k], 2 * c_hi[k], 1e-6, f"{k} x f")
+        close(c_f[k], 2 * c_hi[k], 1e-3, f"{k} x f")
     for k in ("fc_core", "cluster_cores", "tcdm"):
-        close(c_f[k], 2 * c_hi[k], 1e-6, f"{k}: same energy in half the time")
+        close(c_f[k], 2 * c_hi[k], 1e-3, f"{k}: same energy in half the time")
     close(c_f["soc_leakage"], c_hi["soc_leakage"], 1e-9, "leakage power does not depend on f")
 
 elif WHAT == "vcd":

@@ -1,6 +1,8 @@
 // The GAP8 SoC as gap8sim models it: memories, the fabric controller and its event unit, the
 // 8-core cluster, the peripherals, and the run loop that advances the two clock domains and ends a
-// simulation for the right reason.
+// simulation for the right reason. The SoC around the cores that GAP8 SDK programs need (FLLs,
+// APB SoC control, SoC event generator and FIFO, FC timer, PMU, interrupts, the uDMA's serial
+// peripherals and camera) is described in README.md "Running GAP8 SDK programs".
 //
 // This is the library's entry point: construct with a SocConfig, load() an ELF, run(). It throws
 // SimError subclasses for everything that is not a normal end (see sim/error.hpp).
@@ -8,9 +10,11 @@
 // Two clock domains (FC and cluster) share one simulated time in picoseconds. The domain that is
 // behind runs next, for at most sync_quantum_ps beyond the other, so that one domain sees the
 // other's stores and events at most one quantum late; a domain that sleeps costs nothing and is
-// woken at the exact time of the event that wakes it.
+// woken at the exact time of the event that wakes it. Timed SoC events (uDMA ends, FC timer
+// matches) cut the domains' slices; when every core sleeps, time jumps to the next one.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <array>
 #include <cstdio>
@@ -30,7 +34,12 @@
 #include "sim/elf_loader.hpp"
 #include "sim/profile/region_device.hpp"
 #include "sim/soc/apb_soc_ctrl.hpp"
+#include "sim/soc/fc_timer.hpp"
+#include "sim/soc/fll.hpp"
 #include "sim/soc/memory_map.hpp"
+#include "sim/soc/peripheral_report.hpp"
+#include "sim/soc/pmu.hpp"
+#include "sim/soc/soc_event_generator.hpp"
 #include "sim/soc/stdout_device.hpp"
 
 namespace gap8::soc {
@@ -49,6 +58,15 @@ struct SocConfig {
   dma::UdmaConfig udma;            ///< the micro-DMA and its HyperBus memories (dma/udma.hpp)
   std::string flash_path;          ///< loaded at the start of the HyperFlash (empty: erased flash)
   std::string uart_path;           ///< where UART TX bytes go (empty: the process's stdout)
+  /// SoC peripherals (issue 11): an access to a register gap8sim does not model is reported once
+  /// (strict_periph: it stops the run, exit 70); a core polling one register unchanged for longer
+  /// than poll_limit_us of simulated time while nothing is pending stops the run (exit 71).
+  std::vector<std::string> camera_paths;  ///< PGM frames the CPI camera delivers, in order (--camera)
+  std::string spim_path;                  ///< where SPIM TX payload bytes go (--spim; "-": stdout; empty: dropped)
+  bool strict_periph = false;
+  uint64_t poll_limit_us = 100'000;
+  /// Where those reports go (default: stderr, "gap8sim: warning: ...").
+  std::function<void(const std::string&)> diagnostic_sink;
 };
 
 enum class StopReason { kExit, kCycleLimit };
@@ -88,6 +106,12 @@ class Gap8Soc {
   profile::RegionDevice& region_device() { return region_dev_; }
   dma::Udma& udma() { return udma_; }
   const memory::ICacheStats& fc_icache_stats() const { return fc_icache_.stats(); }
+  SocEventGenerator& soc_events() { return soc_eu_; }
+  FcTimer& fc_timer() { return fc_timer_; }
+  ApbSocCtrl& apb_soc_ctrl() { return apb_soc_ctrl_; }
+  Fll& fll() { return fll_; }
+  Pmu& pmu() { return pmu_; }
+  PeripheralReport& peripheral_report() { return report_; }
 
   void set_tracer(sim::Tracer* t);
 
@@ -109,6 +133,12 @@ class Gap8Soc {
   uint64_t fc_ps() const { return fc_->cycle() * fc_period_ps_; }
   uint64_t cl_ps() const { return cluster_->now() * cl_period_ps_; }
   uint64_t now_ps(const memory::Initiator& who) const;
+  uint32_t pc_of(const memory::Initiator& who) const;
+  uint64_t next_timed_event_ps() const { return std::min(udma_.next_event_ps(), fc_timer_.next_event_ps()); }
+  /// Maps a SoC register block into every view through the report and the poll detector.
+  void map_watched(uint32_t base, uint32_t size, memory::Device& dev, const std::string& block,
+                   const std::vector<RegName>& names);
+  void map_unmodelled(uint32_t base, uint32_t size, const std::string& block, const std::vector<RegName>& names);
   [[noreturn]] void deadlock() const;
 
   SocConfig config_;
@@ -119,10 +149,18 @@ class Gap8Soc {
   memory::Ram rom_{"ROM", kRomSize};
   std::vector<std::unique_ptr<sim::DecodeCache>> code_caches_;
   StdoutDevice stdout_;
+  PeripheralReport report_;
+  PollDetector polls_;
+  SocEventGenerator soc_eu_;
+  FcTimer fc_timer_;
+  Fll fll_;
+  Pmu pmu_;
+  std::vector<std::unique_ptr<memory::Device>> wrappers_;
   ApbSocCtrl apb_soc_ctrl_;
   profile::RegionDevice region_dev_;
   dma::Udma udma_;
   std::FILE* uart_file_ = nullptr;
+  std::FILE* spim_file_ = nullptr;
   cluster::EventUnit fc_eu_;
   memory::ICache fc_icache_;
   memory::ICacheCtrl fc_icache_ctrl_{fc_icache_};

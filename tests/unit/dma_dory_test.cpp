@@ -18,7 +18,7 @@ TEST(MchanCounter, SharedByTransfersBusyUntilTheLastEnds) {
   Mchan m(MchanConfig{}, ext, l1, kL1);
   memory::Initiator core0{1, 0};
   std::vector<uint64_t> ends;
-  m.set_notify([&](unsigned, uint32_t, uint64_t c) { ends.push_back(c); });
+  m.set_notify([&](unsigned, uint32_t, uint64_t c, unsigned) { ends.push_back(c); });
   // Allocation alone leaves the counter idle: a core with nothing to move does not wait forever.
   uint32_t id = m.core_window().read(0x0, 4, core0);
   EXPECT_EQ(m.status() & (1u << id), 0u);

@@ -22,3 +22,24 @@ gap8_test(xpulp_builtins   EXIT 0       SOURCES xpulp_builtins.c)
 gap8_test(xpulp_hwloop     EXIT 0       SOURCES xpulp_hwloop.c)
 gap8_test(xpulp_matmul     EXIT 0       SOURCES xpulp_matmul.c)
 gap8_test(xpulp_encodings  EXIT 0       SOURCES xpulp_encodings.c)
+# Issue 11: the GAP8 SDK runtime's sequences on the SoC (SDK_RUNTIME.md sections 2 and 5).
+gap8_test(sdk_boot         EXIT 0       SOURCES sdk_boot.c sdk_isr.S)
+gap8_test(sdk_events       EXIT 0       SOURCES sdk_events.c sdk_isr.S)
+gap8_test(sdk_timer        EXIT 0       SOURCES sdk_timer.c sdk_isr.S)
+gap8_test(sdk_irq          EXIT 0       SOURCES sdk_irq.c sdk_isr.S)
+# Reported once per register, in order: the stderr starts with the PADIN line, the PADDIR one follows.
+gap8_test(sdk_unmodelled   EXIT 0       SOURCES sdk_unmodelled.c
+          STDERR "^gap8sim: warning: load of GPIO register PADIN \\(0x1a101004\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled, reads 0.gap8sim: warning: store of GPIO register PADDIR \\(0x1a101000, value 0x000000ff\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled, ignored.$")
+gap8_test(sdk_unmodelled_strict EXIT 70 SOURCES sdk_unmodelled.c ARGS --strict-periph
+          STDERR "load of GPIO register PADIN \\(0x1a101004\\) at PC 0x1c[0-9a-f]+ on core FC: not modelled \\(--strict-periph\\)")
+gap8_test(sdk_stuck_poll   EXIT 71      SOURCES sdk_stuck_poll.c ARGS --poll-limit-ms 2
+          STDERR "stuck polling: core FC at PC 0x1c[0-9a-f]+ reads PMU register DLC_IFR \\(0x1a107010\\) = 0x00000000, unchanged for 2.0[0-9]+ ms")
+gap8_test(sdk_camera       EXIT 0       SOURCES sdk_camera.c sdk_isr.S
+          ARGS --spim - --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_22.pgm"
+               --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_1.pgm")
+gap8_test(sdk_camera_bad   EXIT 65      SOURCES sdk_unmodelled.c ARGS --camera "${CMAKE_CURRENT_LIST_DIR}/sdk_camera.c"
+          STDERR "camera frame [^ ]*sdk_camera.c: not a binary PGM \\(no P5 header\\)")
+gap8_test(sdk_readfs       EXIT 0       SOURCES sdk_readfs.c sdk_isr.S
+          ARGS --flash "${CMAKE_CURRENT_LIST_DIR}/sdk_readfs.img")
+gap8_test(sdk_dma_irq       EXIT 0       SOURCES sdk_dma_irq.c sdk_isr.S)
+gap8_test(sdk_printf       EXIT 0       SOURCES sdk_printf.c)
