@@ -63,6 +63,9 @@ add_library(libgap8sim STATIC
   sim/core/core.cpp
   sim/core/perf_counters.cpp
   sim/core/timing.cpp
+  sim/debug/gdb_server.cpp
+  sim/debug/rsp.cpp
+  sim/debug/target_description.cpp
   sim/elf_loader.cpp
   sim/profile/budget.cpp
   sim/profile/json.cpp
@@ -89,7 +92,7 @@ target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_o
 # Installation: the library, its headers and a CMake package (find_package(gap8sim)).
 install(TARGETS libgap8sim EXPORT gap8simTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gap8sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir isa memory sim sim/core sim/profile sim/soc cluster dma)
+foreach(dir isa memory sim sim/core sim/debug sim/profile sim/soc cluster dma)
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.hpp)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gap8sim/${dir})
 endforeach()

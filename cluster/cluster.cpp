@@ -135,9 +135,14 @@ std::string Cluster::describe(unsigned i) const {
   return s;
 }
 
-void Cluster::check_halted(const sim::Core& core) const {
-  if (core.state() == sim::CoreState::kHalted) [[unlikely]]
-    throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
+void Cluster::check_halted(sim::Core& core) {
+  if (core.state() != sim::CoreState::kHalted) [[likely]]
+    return;
+  if (halt_hook_) {
+    halt_hook_(core);
+    return;
+  }
+  throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
                                  core.hart().pc, core.name()));
 }
 
@@ -156,6 +161,7 @@ void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
 
 uint64_t Cluster::run_until(uint64_t until) {
   stop_ = false;
+  debug_stop_ = false;
   const unsigned n = cores();
   while (!stop_) {
     // 1. Every running core that is not already stopped in front of a data access runs alone up to
@@ -168,7 +174,7 @@ uint64_t Cluster::run_until(uint64_t until) {
       if (core.cycle() < now_) core.sleep_until(now_);  // woken for a cycle already under way
       if (!(at_access_ & (1u << c)) && core.cycle() < until) {
         run_alone(c, until, 0);
-        if (stop_) return now_;
+        if (stop_ || debug_stop_) return now_;
       }
       if (core.state() == sim::CoreState::kRunning) {
         running |= 1u << c;
@@ -210,7 +216,7 @@ uint64_t Cluster::run_until(uint64_t until) {
       //     cycle `second`, so it runs on, accesses included, until its next access at or after
       //     `second` (or until someone is woken, which may bring an earlier access).
       run_alone(static_cast<unsigned>(std::countr_zero(tied)), until, second);
-      if (stop_) return now_;
+      if (stop_ || debug_stop_) return now_;
       continue;
     }
     // 3b. Several cores issue an access in the same cycle: the interconnect's phases. Post the L1
@@ -241,6 +247,7 @@ uint64_t Cluster::run_until(uint64_t until) {
         if (stop_) return now_;
       }
     }
+    if (debug_stop_) return now_;  // after the whole group: its arbitration is not repeated
   }
   return now_;
 }

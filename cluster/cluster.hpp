@@ -97,6 +97,11 @@ class Cluster {
   /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.
   uint64_t run_until(uint64_t until);
   void stop() { stop_ = true; }
+  /// The debugger's stop: run_until returns at its next point where calling it again with the same
+  /// `until` continues exactly (never inside a group of same-cycle accesses).
+  void debug_stop() { debug_stop_ = true; }
+  /// With a hook, a core that executes ebreak calls it instead of ending the run with a fault.
+  void set_halt_hook(std::function<void(sim::Core&)> f) { halt_hook_ = std::move(f); }
   /// True while some core is running (not sleeping, halted or off).
   bool any_running() const;
   /// The cycle at which the cluster must be re-run when nothing else happens: the earliest
@@ -118,7 +123,7 @@ class Cluster {
  private:
   uint64_t external_now() const;
   void run_alone(unsigned c, uint64_t until, uint64_t access_limit);
-  void check_halted(const sim::Core& core) const;
+  void check_halted(sim::Core& core);
   void start_core(unsigned c, uint32_t pc);
 
   ClusterConfig config_;
@@ -139,6 +144,8 @@ class Cluster {
   std::function<void(uint64_t)> fc_dma_wake_;
   uint64_t now_ = 0;
   bool stop_ = false;
+  bool debug_stop_ = false;
+  std::function<void(sim::Core&)> halt_hook_;
   uint32_t at_access_ = 0;  ///< cores stopped in front of their next data access
   sim::Core* current_ = nullptr;  ///< the core running alone, if any
   std::array<std::array<uint64_t, TcdmInterconnect::kBanks>, ClusterCtrl::kCores> bank_accesses_{};

@@ -17,8 +17,10 @@ enum class ExitCode : int {
   kBadInput = 65,    ///< not an ELF, wrong machine/class, segment outside memory
   kNoInput = 66,     ///< the program file cannot be opened
   kGuestFault = 70,  ///< illegal instruction, unmapped access, ebreak with no debugger
+  kUnavailable = 69, ///< --gdb: the port cannot be listened on (in use, not permitted)
   kDeadlock = 71,    ///< every core asleep with nothing pending
   kOverBudget = 75,  ///< a cycle budget of --budget was exceeded
+  kKilled = 76,      ///< --gdb: the debugger killed the program (GDB's kill)
   kCycleLimit = 124  ///< --max-cycles reached (as timeout(1) does)
 };
 

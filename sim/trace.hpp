@@ -1,15 +1,21 @@
 // Instruction trace: one line per retired instruction.
 //
-//   cycle core pc <symbol+off> raw disassembly [reg=value ...] [mem addr]  +stall
+//   cycle core pc <symbol+off> raw disassembly [reg=value ...] [ld|st[addr]=value] [+stall]
+//
+// cycle is the cycle the instruction issued in, on its core's clock (FC cycles for the FC, cluster
+// cycles for CL0..CL7); registers written are shown with their new values; a load or store shows its
+// address and the value loaded or stored (of the access's size); +N are the cycles the instruction
+// took beyond its issue cycle (stalls, latencies, penalties).
 //
 // The tracer is an observer: the core calls retire() from the traced instantiation of its loop,
 // after the instruction's cycles are known, and nothing in the simulation depends on it, so a
-// traced run and an untraced run take the same simulated cycles.
+// traced run and an untraced run take the same simulated cycles (ctest trace.cycles_unchanged).
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "isa/insn.hpp"
 #include "sim/observer.hpp"
@@ -19,10 +25,23 @@ namespace gap8::sim {
 class Core;
 class SymbolTable;
 
+/// Which instructions are traced: every condition must hold. Ranges are half-open [lo, hi).
 struct TraceFilter {
-  std::string core;            ///< only the core of this name ("FC", "CL3"); empty: all
-  uint32_t pc_lo = 0, pc_hi = 0xFFFFFFFF;  ///< inclusive PC range
+  struct Range {
+    uint64_t lo, hi;
+  };
+  std::vector<std::string> cores;  ///< core names ("FC", "CL3"); empty: all
+  std::vector<Range> pcs;          ///< PC ranges (any of them); empty: all
   uint64_t cycle_lo = 0, cycle_hi = UINT64_MAX;
+
+  /// Adds the filters of the command line. Each returns an error message, or "" when the value is
+  /// good. cores: "FC,CL0"; pc range: "A:B" (hex with 0x, or decimal; an empty end is open);
+  /// symbol: an ELF symbol's [address, address + size) (size 0: up to the next symbol);
+  /// cycles: "A:B".
+  std::string add_cores(const std::string& list);
+  std::string add_pc_range(const std::string& range);
+  std::string add_symbol(const std::string& name, const SymbolTable& symbols);
+  std::string set_cycles(const std::string& range);
 };
 
 class Tracer final : public RetireObserver {
@@ -32,6 +51,8 @@ class Tracer final : public RetireObserver {
   uint64_t lines() const { return lines_; }
 
  private:
+  bool wanted(const Core& core, uint32_t pc, uint64_t start) const;
+
   std::FILE* out_;
   const SymbolTable* symbols_;
   TraceFilter filter_;

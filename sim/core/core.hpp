@@ -94,6 +94,8 @@ class Core {
   uint32_t pending_access_addr() const { return access_addr_; }
   /// Makes run() return after the current instruction (e.g. the program wrote its exit status).
   void request_stop() { until_ = 0; }
+  /// Whether run() will return after the current instruction (request_stop, wfi, ebreak...).
+  bool stop_requested() const { return until_ == 0; }
 
   /// Advances a sleeping core's clock to `cycle`, counting the gap as sleep.
   void sleep_until(uint64_t cycle);

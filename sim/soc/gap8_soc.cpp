@@ -136,6 +136,26 @@ void Gap8Soc::set_tracer(sim::Tracer* t) {
   cluster_->set_tracer(t);
 }
 
+void Gap8Soc::set_debug_halts(bool on) {
+  debug_halts_ = on;
+  cluster_->set_halt_hook(on ? std::function<void(sim::Core&)>([this](sim::Core& c) {
+    break_ = true;
+    break_core_ = &c;
+    cluster_->debug_stop();
+  })
+                             : std::function<void(sim::Core&)>());
+}
+
+void Gap8Soc::debug_break(sim::Core& core) {
+  if (!break_) {
+    break_resumes_ = !core.stop_requested();
+    break_core_ = &core;
+  }
+  break_ = true;
+  core.request_stop();
+  if (&core != fc_.get()) cluster_->debug_stop();
+}
+
 void Gap8Soc::on_exit(uint32_t status) {
   exited_ = true;
   exit_status_ = status;
@@ -158,11 +178,33 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       max_fc_cycles > UINT64_MAX / fc_period_ps_ ? UINT64_MAX : max_fc_cycles * fc_period_ps_;
   const uint64_t q = config_.sync_quantum_ps;
   bool limit = false;
+  break_ = false;
+  break_core_ = nullptr;
+  RunResult stopped;
+  stopped.reason = StopReason::kBreak;
+  // A domain interrupted by the debugger first finishes the run it was given.
+  if (resume_ == Resume::kFc) {
+    resume_ = Resume::kNone;
+    fc.run(resume_target_);
+  } else if (resume_ == Resume::kCluster) {
+    resume_ = Resume::kNone;
+    cl.run_until(resume_target_);
+    if (break_) resume_ = Resume::kCluster;
+  }
   while (!exited_) {
+    if (break_) {
+      if (break_core_ == &fc && break_resumes_) resume_ = Resume::kFc;
+      return stopped;
+    }
     bool fc_active = fc.state() == sim::CoreState::kRunning;
-    if (fc.state() == sim::CoreState::kHalted)
+    if (fc.state() == sim::CoreState::kHalted) {
+      if (debug_halts_) {
+        break_core_ = &fc;
+        return stopped;
+      }
       throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core FC and no debugger is attached",
                                    fc.hart().pc));
+    }
     uint64_t cl_next = cl.next_ready();
     bool cl_active = cl_next != UINT64_MAX;
     // Timed events of the SoC (uDMA transfer ends): the earliest one is handled once every active
@@ -182,11 +224,14 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     if (fc_active && (!cl_active || t_fc <= t_cl)) {
       uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
       target = std::min(target, t_ev);
-      fc.run(ceil_div(target, fc_period_ps_));
+      resume_target_ = ceil_div(target, fc_period_ps_);
+      fc.run(resume_target_);
     } else {
       uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
       target = std::min(target, t_ev);
-      cl.run_until(ceil_div(target, cl_period_ps_));
+      resume_target_ = ceil_div(target, cl_period_ps_);
+      cl.run_until(resume_target_);
+      if (break_) resume_ = Resume::kCluster;
     }
   }
   stdout_.flush();

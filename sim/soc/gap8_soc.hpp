@@ -49,7 +49,8 @@ struct SocConfig {
   std::string uart_path;           ///< where UART TX bytes go (empty: the process's stdout)
 };
 
-enum class StopReason { kExit, kCycleLimit };
+/// kBreak: a debugger asked run() to return (sim/debug): calling run() again resumes exactly.
+enum class StopReason { kExit, kCycleLimit, kBreak };
 
 struct RunResult {
   StopReason reason = StopReason::kExit;
@@ -88,6 +89,17 @@ class Gap8Soc {
 
   void set_tracer(sim::Tracer* t);
 
+  /// The debugger (sim/debug/gdb_server.hpp). With debug halts on, an ebreak ends run() with
+  /// StopReason::kBreak instead of a fault. debug_break(core), called while `core` retires an
+  /// instruction, makes run() return after that instruction at the next point where the scheduling
+  /// can resume unchanged (the cluster finishes a group of same-cycle accesses first); the next
+  /// run() continues with the interrupted domain's target, so a run with stops takes exactly the
+  /// simulated cycles of one without.
+  void set_debug_halts(bool on);
+  void debug_break(sim::Core& core);
+  /// The core that stopped the last kBreak run (ebreak or debug_break), or nullptr.
+  sim::Core* break_core() const { return break_core_; }
+
  private:
   void on_exit(uint32_t status);
   void map_soc_side(memory::AddressSpace& view, uint32_t l2_latency, uint32_t other_latency);
@@ -117,6 +129,14 @@ class Gap8Soc {
   sim::LoadedProgram program_;
   bool exited_ = false;
   uint32_t exit_status_ = 0;
+  // The debugger's stop (debug_break) and what the interrupted run must resume.
+  enum class Resume : uint8_t { kNone, kFc, kCluster };
+  bool debug_halts_ = false;
+  bool break_ = false;
+  bool break_resumes_ = false;  ///< the stopped core had no other reason to stop there
+  sim::Core* break_core_ = nullptr;
+  Resume resume_ = Resume::kNone;
+  uint64_t resume_target_ = 0;  ///< cycles of the interrupted domain's run
 };
 
 }  // namespace gap8::soc

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "sim/debug/gdb_server.hpp"
 #include "sim/error.hpp"
 #include "sim/observer.hpp"
 #include "sim/profile/budget.hpp"
@@ -87,6 +88,10 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
 int run(int argc, char** argv) {
   po::options_description opts("Options");
   std::string trace_path, trace_core, log_level = "warn";
+  // Debugging (sim/debug, sim/trace): the GDB server and the trace filters.
+  int gdb_port = -1;
+  std::string trace_pc, trace_cycles;
+  std::vector<std::string> trace_symbols;
   std::string report_json_path, report_csv_path, timeline_path, budget_path, junit_path;
   unsigned top_functions = 0;
   std::vector<std::string> timing_overrides;
@@ -100,7 +105,13 @@ int run(int argc, char** argv) {
        "stop after this many FC cycles (exit code 124)")
       ("trace", po::value<std::string>(&trace_path),
        "write an instruction trace to FILE ('-' for stdout)")
-      ("trace-core", po::value<std::string>(&trace_core), "trace only this core (FC, CL0..CL7)")
+      ("trace-core", po::value<std::string>(&trace_core), "trace only these cores (FC, CL0..CL7; comma-separated)")
+      ("trace-pc", po::value<std::string>(&trace_pc), "trace only PCs in START:END (half-open; 0x for hex)")
+      ("trace-symbol", po::value<std::vector<std::string>>(&trace_symbols)->composing(),
+       "trace only inside this ELF symbol (repeatable)")
+      ("trace-cycles", po::value<std::string>(&trace_cycles), "trace only instructions issued in cycles START:END")
+      ("gdb", po::value<int>(&gdb_port),
+       "serve the GDB remote protocol on 127.0.0.1:PORT (0: any free port, printed) and wait for GDB")
       ("summary", "print instructions, cycles, stalls and simulated time at the end (and the profile)")
       ("profile", "print the profile: regions marked by the program with their stall split")
       ("profile-functions", po::value<unsigned>(&top_functions)->implicit_value(20),
@@ -142,7 +153,8 @@ int run(int argc, char** argv) {
               << "on gap8sim's stdout and gap8sim exits with the program's exit status.\n\n"
               << opts << "\nExit codes: the program's status, or 64 usage, 65 bad ELF, 66 cannot\n"
               << "open the file, 70 guest fault (illegal instruction, unmapped access, ebreak),\n"
-              << "71 deadlock, 75 cycle budget exceeded, 124 cycle limit.\n";
+              << "69 --gdb port unavailable, 71 deadlock, 75 cycle budget exceeded, 76 killed by\n"
+              << "the debugger, 124 cycle limit.\n";
     return 0;
   }
   if (vm.count("version")) {
@@ -219,7 +231,16 @@ int run(int argc, char** argv) {
       f = trace_file.get();
     }
     sim::TraceFilter filter;
-    filter.core = trace_core;
+    std::vector<std::string> errors;
+    if (!trace_core.empty()) errors.push_back(filter.add_cores(trace_core));
+    if (!trace_pc.empty()) errors.push_back(filter.add_pc_range(trace_pc));
+    for (const std::string& sym : trace_symbols) errors.push_back(filter.add_symbol(sym, prog.symbols));
+    if (!trace_cycles.empty()) errors.push_back(filter.set_cycles(trace_cycles));
+    for (const std::string& e : errors)
+      if (!e.empty()) {
+        spdlog::error("{}", e);
+        return static_cast<int>(ExitCode::kUsage);
+      }
     tracer = std::make_unique<sim::Tracer>(f, &prog.symbols, filter);
   }
 
@@ -250,8 +271,28 @@ int run(int argc, char** argv) {
     for (unsigned c = 0; c < soc.cluster().cores(); ++c) soc.cluster().core(c).set_observer(observer);
   }
 
+  if ((!trace_core.empty() || !trace_pc.empty() || !trace_symbols.empty() || !trace_cycles.empty()) &&
+      trace_path.empty()) {
+    spdlog::error("--trace-core, --trace-pc, --trace-symbol and --trace-cycles need --trace FILE");
+    return static_cast<int>(ExitCode::kUsage);
+  }
+  std::unique_ptr<debug::GdbServer> gdb;
+  if (vm.count("gdb")) {
+    if (gdb_port < 0 || gdb_port > 65535) {
+      spdlog::error("--gdb expects a port number 0..65535 (0: any free port)");
+      return static_cast<int>(ExitCode::kUsage);
+    }
+    gdb = std::make_unique<debug::GdbServer>(soc, static_cast<uint16_t>(gdb_port));
+    gdb->set_next(observer);
+  }
+
   auto t0 = std::chrono::steady_clock::now();
-  soc::RunResult r = soc.run(max_cycles);
+  soc::RunResult r = gdb ? gdb->serve(max_cycles) : soc.run(max_cycles);
+  if (gdb && gdb->killed()) {
+    std::fflush(stdout);
+    spdlog::error("the debugger killed the program (FC cycle {}, PC 0x{:08x})", soc.fc().cycle(), soc.fc().hart().pc);
+    return static_cast<int>(ExitCode::kKilled);
+  }
   double host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (vm.count("summary")) print_summary(soc, r, host_s);
   int status = static_cast<int>(r.exit_status & 0xFF);
