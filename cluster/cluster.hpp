@@ -99,7 +99,12 @@ class Cluster {
   void stop() { stop_ = true; }
   /// The debugger's stop: run_until returns at its next point where calling it again with the same
   /// `until` continues exactly (never inside a group of same-cycle accesses).
-  void debug_stop() { debug_stop_ = true; }
+  /// `resumable`: the core that asks had no other reason to stop after this instruction (so the
+  /// interrupted lone run goes on when run_until is called again).
+  void debug_stop(bool resumable) {
+    if (!debug_stop_) debug_resumable_ = resumable;
+    debug_stop_ = true;
+  }
   /// With a hook, a core that executes ebreak calls it instead of ending the run with a fault.
   void set_halt_hook(std::function<void(sim::Core&)> f) { halt_hook_ = std::move(f); }
   /// True while some core is running (not sleeping, halted or off).
@@ -124,6 +129,7 @@ class Cluster {
   uint64_t external_now() const;
   void run_alone(unsigned c, uint64_t until, uint64_t access_limit);
   void check_halted(sim::Core& core);
+  bool commit_group(uint32_t members, uint32_t losers, uint64_t first, uint64_t until);
   void start_core(unsigned c, uint32_t pc);
 
   ClusterConfig config_;
@@ -145,6 +151,17 @@ class Cluster {
   uint64_t now_ = 0;
   bool stop_ = false;
   bool debug_stop_ = false;
+  bool debug_resumable_ = false;
+  // Where a debug stop interrupted run_until: step 1 at a core, a lone run (3a), or the commit of
+  // a group (3b: the interrupted winner, then the members after it, with the arbitration's losers).
+  struct Resume {
+    enum Kind : uint8_t { kNone, kStep1, kLone, kGroup } kind = kNone;
+    unsigned core = 0;
+    uint32_t members = 0, losers = 0;
+    uint64_t limit = 0;
+    bool core_goes_on = false;  ///< the interrupted core's run continues (else it had ended there)
+  };
+  Resume resume_;
   std::function<void(sim::Core&)> halt_hook_;
   uint32_t at_access_ = 0;  ///< cores stopped in front of their next data access
   sim::Core* current_ = nullptr;  ///< the core running alone, if any

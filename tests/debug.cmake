@@ -56,3 +56,6 @@ gap8sim_cli_test(trace_bad_range ELF ${DBG_ELF} ARGS --trace;-;--trace-pc;0x20:0
   STDERR "is not a range")
 gap8sim_cli_test(trace_filter_without_trace ELF ${DBG_ELF} ARGS --trace-core;CL1 EXIT 64
   STDERR "need --trace FILE")
+
+# The unit tests of Gap8Soc::debug_break run real GAP8 programs (tests/unit/debug_test.cpp).
+target_compile_definitions(gap8sim_unit_tests PRIVATE GAP8SIM_WORKLOADS_DIR="${GAP8SIM_WORKLOADS_DIR}")

@@ -141,19 +141,20 @@ void Gap8Soc::set_debug_halts(bool on) {
   cluster_->set_halt_hook(on ? std::function<void(sim::Core&)>([this](sim::Core& c) {
     break_ = true;
     break_core_ = &c;
-    cluster_->debug_stop();
+    cluster_->debug_stop(false);
   })
                              : std::function<void(sim::Core&)>());
 }
 
 void Gap8Soc::debug_break(sim::Core& core) {
+  bool resumable = !core.stop_requested();  // nothing else ends the core's run here
   if (!break_) {
-    break_resumes_ = !core.stop_requested();
+    break_resumes_ = resumable;
     break_core_ = &core;
   }
   break_ = true;
   core.request_stop();
-  if (&core != fc_.get()) cluster_->debug_stop();
+  if (&core != fc_.get()) cluster_->debug_stop(resumable);
 }
 
 void Gap8Soc::on_exit(uint32_t status) {
