@@ -21,7 +21,8 @@ if(GDB_MULTIARCH)
   gap8sim_debug_test(cycles_unchanged --gdb ${GDB_MULTIARCH} --elf ${DBG_ELF}
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/cycles.gdb --same-cycles --exit 0)
   gap8sim_debug_test(interrupt --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/runaway.elf
-    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/interrupt.gdb --interrupt-after 2 --exit 76)
+    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/interrupt.gdb --interrupt-after 0.5
+    --sim-arg=--max-cycles --sim-arg=2000000000 --exit 76)
   gap8sim_debug_test(ebreak --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/debug/dbg_ebreak.elf
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/ebreak.gdb --exit 7)
   gap8sim_debug_test(fault --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/illegal_insn.elf

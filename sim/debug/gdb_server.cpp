@@ -284,6 +284,7 @@ soc::RunResult GdbServer::serve(uint64_t max_fc_cycles) {
         run_to_end();
         break;
       case Action::kKill:
+        if (!reply.empty()) send_packet(reply);  // vKill is answered, k is not
         killed_ = true;
         break;
     }
@@ -291,7 +292,6 @@ soc::RunResult GdbServer::serve(uint64_t max_fc_cycles) {
   if (fd_ >= 0) {
     // Let GDB close first (after a kill or an exit it may still send a packet or two), for at most
     // a second, so that it does not report a broken connection.
-    ::shutdown(fd_, SHUT_WR);
     pollfd pfd{fd_, POLLIN, 0};
     char buf[256];
     while (::poll(&pfd, 1, 1000) > 0 && ::recv(fd_, buf, sizeof buf, 0) > 0) {

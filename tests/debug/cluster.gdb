@@ -41,3 +41,4 @@ delete
 continue
 # 30 + 5 = 35 = octal 043
 # expect: \[Inferior 1 \(Remote target\) exited with code 043\]
+# reject: Remote connection closed|Error in sourced command file

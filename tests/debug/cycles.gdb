@@ -35,3 +35,4 @@ p $_thread
 delete
 continue
 # expect: \[Inferior 1 \(Remote target\) exited normally\]
+# reject: Error in sourced command file

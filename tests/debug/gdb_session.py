@@ -11,7 +11,7 @@ Modes:
   --port-in-use       occupy a port first; gap8sim must refuse it (exit 69) with a clear message.
 Options:
   --exit N            gap8sim's expected exit status (default 0)
-  --interrupt-after S send SIGINT to GDB S seconds after it started (GDB sends Ctrl-C to gap8sim)
+  --interrupt-after S send SIGINT to GDB S seconds after it printed @@CONTINUE (GDB sends Ctrl-C)
   --same-cycles       also run the program without the debugger, both with --summary, and require
                       the same simulated time, cycles and per-core counts
   --sim-arg ARG       an extra gap8sim option (repeatable)
@@ -19,7 +19,9 @@ Every step has a time limit; gap8sim is killed if it outlives the test.
 """
 import argparse
 import os
+import pty
 import re
+import select
 import signal
 import socket
 import subprocess
@@ -78,18 +80,19 @@ def run_gdb(args, port):
     with tempfile.NamedTemporaryFile("w", suffix=".gdb", delete=False) as f:
         f.write(script)
         path = f.name
+    cmd = [args.gdb, "-nx", "-iex", "set style enabled off", "-batch", "-x", path]
     try:
-        gdb = subprocess.Popen([args.gdb, "-nx", "-batch", "-x", path], stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
         if args.interrupt_after:
-            time.sleep(args.interrupt_after)
-            gdb.send_signal(signal.SIGINT)
-        try:
-            out, _ = gdb.communicate(timeout=TIMEOUT)
-        except subprocess.TimeoutExpired:
-            gdb.kill()
-            out, _ = gdb.communicate()
-            fail("gdb did not end:\n" + out)
+            out = run_gdb_interrupted(cmd, args.interrupt_after)
+        else:
+            gdb = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                   stderr=subprocess.STDOUT, text=True)
+            try:
+                out, _ = gdb.communicate(timeout=TIMEOUT)
+            except subprocess.TimeoutExpired:
+                gdb.kill()
+                out, _ = gdb.communicate()
+                fail("gdb did not end:\n" + out)
     finally:
         os.unlink(path)
     print("---- gdb ----\n" + out)
@@ -99,6 +102,45 @@ def run_gdb(args, port):
     for r in rejects:
         if re.search(r, out, re.M):
             fail("GDB's output matches what it must not: " + r)
+
+
+def run_gdb_interrupted(cmd, delay):
+    """Runs GDB on a terminal (so that its output is not held in a buffer); once it has printed
+    @@CONTINUE (the script's `echo` just before `continue`), waits `delay` seconds and sends it
+    SIGINT, as Ctrl-C would: GDB then sends 0x03 to gap8sim."""
+    master, slave = pty.openpty()
+    gdb = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=slave, stderr=slave)
+    os.close(slave)
+    out = b""
+    sent = False
+    marker_at = None
+    deadline = time.time() + TIMEOUT
+    while time.time() < deadline:
+        if marker_at is not None and not sent and time.time() >= marker_at + delay:
+            gdb.send_signal(signal.SIGINT)
+            sent = True
+        ready, _, _ = select.select([master], [], [], 0.1)
+        if ready:
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:  # the terminal is closed: GDB has ended
+                break
+            if not chunk:
+                break
+            out += chunk
+            if marker_at is None and b"@@CONTINUE" in out:
+                marker_at = time.time()
+        elif gdb.poll() is not None:
+            break
+    os.close(master)
+    try:
+        gdb.wait(timeout=TIMEOUT)
+    except subprocess.TimeoutExpired:
+        gdb.kill()
+        fail("gdb did not end:\n" + out.decode(errors="replace"))
+    if not sent:
+        fail("GDB never printed @@CONTINUE:\n" + out.decode(errors="replace"))
+    return out.decode(errors="replace").replace("\r\n", "\n")
 
 
 def packet(payload):
