@@ -32,9 +32,18 @@ thread 1
 # expect: Switching to thread 1 \(Thread 1\)
 p/x $mhartid
 # expect: ^\$8 = 0x400$
+# The FC's view: its TCDM at 0x1b000000 and at 0x0; a peripheral register (APB SoC control).
+p *(unsigned *)0x1b000000 == *(unsigned *)0x0
+# expect: ^\$9 = 1$
+set *(unsigned *)0x1a104010 = 0x1234
+p/x *(unsigned *)0x1a104010
+# expect: ^\$10 = 0x1234$
 thread 3
 p/x $mhartid
-# expect: ^\$9 = 0x1$
+# expect: ^\$11 = 0x1$
+# A cluster core's view: L1 also at 0x0 (data[5] = 5 at its L1 offset); 0x0 of the FC is its TCDM.
+p *(unsigned *)((unsigned)&data[5] - 0x10000000)
+# expect: ^\$12 = 5$
 info registers lpstart0 lpend0 lpcount0
 # expect: lpcount0 +0x0
 delete
