@@ -23,6 +23,10 @@ if(GDB_MULTIARCH)
   gap8sim_debug_test(interrupt --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/runaway.elf
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/interrupt.gdb --interrupt-after 0.5
     --sim-arg=--max-cycles --sim-arg=2000000000 --exit 76)
+  # GDB dies while the program runs: gap8sim notices, and the program runs on (here to its limit).
+  gap8sim_debug_test(connection_lost --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/runaway.elf
+    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/connection_lost.gdb --kill-gdb-after 0.3
+    --sim-arg=--max-cycles --sim-arg=20000000 --exit 124)
   gap8sim_debug_test(ebreak --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/debug/dbg_ebreak.elf
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/ebreak.gdb --exit 7)
   gap8sim_debug_test(fault --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/illegal_insn.elf

@@ -12,6 +12,7 @@ Modes:
 Options:
   --exit N            gap8sim's expected exit status (default 0)
   --interrupt-after S send SIGINT to GDB S seconds after it printed @@CONTINUE (GDB sends Ctrl-C)
+  --kill-gdb-after S  the same with SIGKILL: the connection breaks while the program runs
   --same-cycles       also run the program without the debugger, both with --summary, and require
                       the same simulated time, cycles and per-core counts
   --sim-arg ARG       an extra gap8sim option (repeatable)
@@ -83,7 +84,9 @@ def run_gdb(args, port):
     cmd = [args.gdb, "-nx", "-iex", "set style enabled off", "-batch", "-x", path]
     try:
         if args.interrupt_after:
-            out = run_gdb_interrupted(cmd, args.interrupt_after)
+            out = run_gdb_interrupted(cmd, args.interrupt_after, signal.SIGINT)
+        elif args.kill_gdb_after:
+            out = run_gdb_interrupted(cmd, args.kill_gdb_after, signal.SIGKILL)
         else:
             gdb = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                    stderr=subprocess.STDOUT, text=True)
@@ -104,10 +107,11 @@ def run_gdb(args, port):
             fail("GDB's output matches what it must not: " + r)
 
 
-def run_gdb_interrupted(cmd, delay):
+def run_gdb_interrupted(cmd, delay, sig):
     """Runs GDB on a terminal (so that its output is not held in a buffer); once it has printed
     @@CONTINUE (the script's `echo` just before `continue`), waits `delay` seconds and sends it
-    SIGINT, as Ctrl-C would: GDB then sends 0x03 to gap8sim."""
+    `sig`: SIGINT, as Ctrl-C would (GDB then sends 0x03 to gap8sim), or SIGKILL (the connection
+    breaks while the program runs)."""
     master, slave = pty.openpty()
     gdb = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=slave, stderr=slave)
     os.close(slave)
@@ -117,7 +121,7 @@ def run_gdb_interrupted(cmd, delay):
     deadline = time.time() + TIMEOUT
     while time.time() < deadline:
         if marker_at is not None and not sent and time.time() >= marker_at + delay:
-            gdb.send_signal(signal.SIGINT)
+            gdb.send_signal(sig)
             sent = True
         ready, _, _ = select.select([master], [], [], 0.1)
         if ready:
@@ -225,6 +229,7 @@ def main():
     ap.add_argument("--port-in-use", action="store_true")
     ap.add_argument("--exit", type=int, default=0)
     ap.add_argument("--interrupt-after", type=float, default=0)
+    ap.add_argument("--kill-gdb-after", type=float, default=0)
     ap.add_argument("--same-cycles", action="store_true")
     ap.add_argument("--sim-arg", action="append", default=[])
     args = ap.parse_args()
