@@ -162,7 +162,8 @@ void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
 // The commit phase of a group of same-cycle accesses (3b below): losers stall a cycle, winners run
 // alone through their access in core order. False when stopped; a debug stop saves where, so that
 // the next run_until goes on with the rest of the group without arbitrating it again.
-bool Cluster::commit_group(uint32_t members, uint32_t losers, uint64_t first, uint64_t until) {
+[[gnu::always_inline]] inline bool Cluster::commit_group(uint32_t members, uint32_t losers, uint64_t first,
+                                                        uint64_t until) {
   for (uint32_t r = members; r != 0; r &= r - 1) {
     unsigned c = static_cast<unsigned>(std::countr_zero(r));
     sim::Core& core = *cores_[c];
@@ -171,8 +172,8 @@ bool Cluster::commit_group(uint32_t members, uint32_t losers, uint64_t first, ui
       continue;
     }
     run_alone(c, until, first + 1);
-    if (stop_) return false;
-    if (debug_stop_) {
+    if (stop_) [[unlikely]] {
+      if (!debug_stop_) return false;
       resume_.kind = Resume::kGroup;
       resume_.core = c;
       resume_.members = r & (r - 1);
@@ -191,20 +192,19 @@ uint64_t Cluster::run_until(uint64_t until) {
   const unsigned n = cores();
   // After a debug stop, the interrupted step goes on first, so that the scheduler's decisions
   // (and now_) are those of a run without the stop.
-  unsigned step1_from = 0;
   const Resume r = resume_;
   resume_.kind = Resume::kNone;
-  if ((r.kind == Resume::kLone || r.kind == Resume::kGroup) && r.core_goes_on) {
+  if (r.kind != Resume::kNone && r.core_goes_on) {
     run_alone(r.core, until, r.limit);  // the interrupted lone run goes on
-    if (stop_) return now_;
-    if (debug_stop_) {
-      resume_ = r;
-      resume_.core_goes_on = debug_resumable_;
+    if (stop_) {
+      if (debug_stop_) {
+        resume_ = r;
+        resume_.core_goes_on = debug_resumable_;
+      }
       return now_;
     }
   }
   if (r.kind == Resume::kGroup && !commit_group(r.members, r.losers, r.limit - 1, until)) return now_;
-  if (r.kind == Resume::kStep1) step1_from = r.core + (r.core_goes_on ? 0 : 1);  // step 1 goes on
   while (!stop_) {
     // 1. Every running core that is not already stopped in front of a data access runs alone up to
     //    its next one: what it executes before that touches only its own registers.
@@ -214,22 +214,15 @@ uint64_t Cluster::run_until(uint64_t until) {
       sim::Core& core = *cores_[c];
       if (core.state() != sim::CoreState::kRunning) continue;
       if (core.cycle() < now_) core.sleep_until(now_);  // woken for a cycle already under way
-      if (c >= step1_from && !(at_access_ & (1u << c)) && core.cycle() < until) {
+      if (!(at_access_ & (1u << c)) && core.cycle() < until) {
         run_alone(c, until, 0);
         if (stop_) return now_;
-        if (debug_stop_) {
-          resume_.kind = Resume::kStep1;
-          resume_.core = c;
-          resume_.core_goes_on = debug_resumable_;
-          return now_;
-        }
       }
       if (core.state() == sim::CoreState::kRunning) {
         running |= 1u << c;
         t[c] = core.cycle();
       }
     }
-    step1_from = 0;
     // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`.
     const uint64_t dma_at = dma_.busy() ? dma_.next_cycle(now_) : UINT64_MAX;
     if (running == 0 && dma_at == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
@@ -266,12 +259,13 @@ uint64_t Cluster::run_until(uint64_t until) {
       //     `second` (or until someone is woken, which may bring an earlier access).
       unsigned c = static_cast<unsigned>(std::countr_zero(tied));
       run_alone(c, until, second);
-      if (stop_) return now_;
-      if (debug_stop_) {
-        resume_.kind = Resume::kLone;
-        resume_.core = c;
-        resume_.limit = second;
-        resume_.core_goes_on = debug_resumable_;
+      if (stop_) {
+        if (debug_stop_) {
+          resume_.kind = Resume::kLone;
+          resume_.core = c;
+          resume_.limit = second;
+          resume_.core_goes_on = debug_resumable_;
+        }
         return now_;
       }
       continue;

@@ -104,6 +104,7 @@ class Cluster {
   void debug_stop(bool resumable) {
     if (!debug_stop_) debug_resumable_ = resumable;
     debug_stop_ = true;
+    stop_ = true;  // the scheduler's one test after each lone run; debug_stop_ tells the two apart
   }
   /// With a hook, a core that executes ebreak calls it instead of ending the run with a fault.
   void set_halt_hook(std::function<void(sim::Core&)> f) { halt_hook_ = std::move(f); }
@@ -152,10 +153,11 @@ class Cluster {
   bool stop_ = false;
   bool debug_stop_ = false;
   bool debug_resumable_ = false;
-  // Where a debug stop interrupted run_until: step 1 at a core, a lone run (3a), or the commit of
-  // a group (3b: the interrupted winner, then the members after it, with the arbitration's losers).
+  // Where a debug stop interrupted run_until: a lone run (3a), or the commit of a group (3b: the
+  // interrupted winner, then the members after it, with the arbitration's losers). A stop in step 1
+  // needs nothing: runs there end in front of an access, so restarting step 1 is the same.
   struct Resume {
-    enum Kind : uint8_t { kNone, kStep1, kLone, kGroup } kind = kNone;
+    enum Kind : uint8_t { kNone, kLone, kGroup } kind = kNone;
     unsigned core = 0;
     uint32_t members = 0, losers = 0;
     uint64_t limit = 0;

@@ -25,8 +25,8 @@ if(GDB_MULTIARCH)
     --sim-arg=--max-cycles --sim-arg=2000000000 --exit 76)
   # GDB dies while the program runs: gap8sim notices, and the program runs on (here to its limit).
   gap8sim_debug_test(connection_lost --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/runaway.elf
-    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/connection_lost.gdb --kill-gdb-after 0.3
-    --sim-arg=--max-cycles --sim-arg=20000000 --exit 124)
+    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/connection_lost.gdb --kill-gdb-after 0.01
+    --sim-arg=--max-cycles --sim-arg=400000000 --exit 124)
   gap8sim_debug_test(ebreak --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/debug/dbg_ebreak.elf
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/ebreak.gdb --exit 7)
   gap8sim_debug_test(fault --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/illegal_insn.elf
