@@ -139,9 +139,15 @@ std::string Cluster::describe(unsigned i) const {
   return s;
 }
 
-[[gnu::noinline]] void Cluster::halted(const sim::Core& core) const {
+void Cluster::check_halted(sim::Core& core) {
+  if (core.state() != sim::CoreState::kHalted) [[likely]]
+    return;
+  if (halt_hook_) {
+    halt_hook_(core);
+    return;
+  }
   throw GuestFault(fmt::format("ebreak at PC 0x{:08x} on core {} and no debugger is attached",
-                               core.hart().pc, core.name()));
+                                 core.hart().pc, core.name()));
 }
 
 // Runs core c alone (see run_until) and records whether it stopped in front of a data access.
@@ -152,16 +158,60 @@ void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
   current_ = nullptr;
   const sim::CoreState st = core.state();
   if (st == sim::CoreState::kHalted) [[unlikely]]
-    halted(core);
+    check_halted(core);  // the debugger's halt hook, or a fault
   if (core.stopped_at_access() && st == sim::CoreState::kRunning)
     at_access_ |= 1u << c;
   else
     at_access_ &= ~(1u << c);
 }
 
+// The commit phase of a group of same-cycle accesses (3b below): losers stall a cycle, winners run
+// alone through their access in core order. False when stopped; a debug stop saves where, so that
+// the next run_until goes on with the rest of the group without arbitrating it again.
+[[gnu::always_inline]] inline bool Cluster::commit_group(uint32_t members, uint32_t losers, uint64_t first,
+                                                        uint64_t until) {
+  for (uint32_t r = members; r != 0; r &= r - 1) {
+    unsigned c = static_cast<unsigned>(std::countr_zero(r));
+    sim::Core& core = *core_ptrs_[c];
+    if (losers & (1u << c)) {
+      core.stall(1, &sim::CoreStats::tcdm_conflict);
+      continue;
+    }
+    run_alone(c, until, first + 1);
+    if (stop_) [[unlikely]] {
+      if (!debug_stop_ || plain_stop_) return false;
+      resume_.kind = Resume::kGroup;
+      resume_.core = c;
+      resume_.members = r & (r - 1);
+      resume_.losers = losers;
+      resume_.limit = first + 1;
+      resume_.core_goes_on = debug_resumable_;
+      return false;
+    }
+  }
+  return true;
+}
+
 uint64_t Cluster::run_until(uint64_t until) {
   stop_ = false;
+  debug_stop_ = false;
+  plain_stop_ = false;
   const unsigned n = cores();
+  // After a debug stop, the interrupted step goes on first, so that the scheduler's decisions
+  // (and now_) are those of a run without the stop.
+  const Resume r = resume_;
+  resume_.kind = Resume::kNone;
+  if (r.kind != Resume::kNone && r.core_goes_on) {
+    run_alone(r.core, until, r.limit);  // the interrupted lone run goes on
+    if (stop_) {
+      if (debug_stop_ && !plain_stop_) {
+        resume_ = r;
+        resume_.core_goes_on = debug_resumable_;
+      }
+      return now_;
+    }
+  }
+  if (r.kind == Resume::kGroup && !commit_group(r.members, r.losers, r.limit - 1, until)) return now_;
   while (!stop_) {
     // 1. Every running core that is not already stopped in front of a data access runs alone up to
     //    its next one: what it executes before that touches only its own registers. 2. Meanwhile,
@@ -210,8 +260,17 @@ uint64_t Cluster::run_until(uint64_t until) {
       // 3a. One core alone is earliest: no other access can meet its accesses in a bank until
       //     cycle `second`, so it runs on, accesses included, until its next access at or after
       //     `second` (or until someone is woken, which may bring an earlier access).
-      run_alone(static_cast<unsigned>(std::countr_zero(tied)), until, second);
-      if (stop_) return now_;
+      unsigned c = static_cast<unsigned>(std::countr_zero(tied));
+      run_alone(c, until, second);
+      if (stop_) {
+        if (debug_stop_ && !plain_stop_) {
+          resume_.kind = Resume::kLone;
+          resume_.core = c;
+          resume_.limit = second;
+          resume_.core_goes_on = debug_resumable_;
+        }
+        return now_;
+      }
       continue;
     }
     // 3b. Several cores issue an access in the same cycle: the interconnect's phases. Post the L1
@@ -232,16 +291,7 @@ uint64_t Cluster::run_until(uint64_t until) {
                           ? xbar_.arbitrate()
                           : (xbar_.clear(), 0u);
     if (dma_at == first) dma_.commit(now_, dma_posted, losers >> n);
-    for (uint32_t r = tied; r != 0; r &= r - 1) {
-      unsigned c = static_cast<unsigned>(std::countr_zero(r));
-      sim::Core& core = *core_ptrs_[c];
-      if (losers & (1u << c)) {
-        core.stall(1, &sim::CoreStats::tcdm_conflict);
-      } else {
-        run_alone(c, until, first + 1);
-        if (stop_) return now_;
-      }
-    }
+    if (!commit_group(tied, losers, first, until)) return now_;
   }
   return now_;
 }

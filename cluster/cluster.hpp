@@ -102,8 +102,23 @@ class Cluster {
   /// Makes run_until() return soon: the core running alone stops after its current instruction.
   void stop() {
     stop_ = true;
+    plain_stop_ = true;
     if (current_ != nullptr) current_->request_stop();
   }
+  /// Whether the last run_until was also stopped for a reason other than the debugger (stop()): a
+  /// plain run returns there too, so a debug stop at the same point keeps no resume state.
+  bool plain_stopped() const { return plain_stop_; }
+  /// The debugger's stop: run_until returns at its next point where calling it again with the same
+  /// `until` continues exactly (never inside a group of same-cycle accesses).
+  /// `resumable`: the core that asks had no other reason to stop after this instruction (so the
+  /// interrupted lone run goes on when run_until is called again).
+  void debug_stop(bool resumable) {
+    if (!debug_stop_) debug_resumable_ = resumable;
+    debug_stop_ = true;
+    stop_ = true;  // the scheduler's one test after each lone run; debug_stop_ tells the two apart
+  }
+  /// With a hook, a core that executes ebreak calls it instead of ending the run with a fault.
+  void set_halt_hook(std::function<void(sim::Core&)> f) { halt_hook_ = std::move(f); }
   /// True while some core is running (not sleeping, halted or off).
   bool any_running() const;
   /// The cycle at which the cluster must be re-run when nothing else happens: the earliest
@@ -125,7 +140,8 @@ class Cluster {
  private:
   uint64_t external_now() const;
   void run_alone(unsigned c, uint64_t until, uint64_t access_limit);
-  [[noreturn]] void halted(const sim::Core& core) const;
+  void check_halted(sim::Core& core);
+  bool commit_group(uint32_t members, uint32_t losers, uint64_t first, uint64_t until);
   void start_core(unsigned c, uint32_t pc);
 
   ClusterConfig config_;
@@ -148,6 +164,21 @@ class Cluster {
   uint64_t now_ = 0;
   uint64_t powered_since_ = UINT64_MAX;
   bool stop_ = false;
+  bool debug_stop_ = false;
+  bool plain_stop_ = false;  ///< stop() was called during this run_until
+  bool debug_resumable_ = false;
+  // Where a debug stop interrupted run_until: a lone run (3a), or the commit of a group (3b: the
+  // interrupted winner, then the members after it, with the arbitration's losers). A stop in step 1
+  // needs nothing: runs there end in front of an access, so restarting step 1 is the same.
+  struct Resume {
+    enum Kind : uint8_t { kNone, kLone, kGroup } kind = kNone;
+    unsigned core = 0;
+    uint32_t members = 0, losers = 0;
+    uint64_t limit = 0;
+    bool core_goes_on = false;  ///< the interrupted core's run continues (else it had ended there)
+  };
+  Resume resume_;
+  std::function<void(sim::Core&)> halt_hook_;
   uint32_t at_access_ = 0;  ///< cores stopped in front of their next data access
   sim::Core* current_ = nullptr;  ///< the core running alone, if any
   std::array<std::array<uint64_t, TcdmInterconnect::kBanks>, ClusterCtrl::kCores> bank_accesses_{};

@@ -118,6 +118,9 @@ class Core {
   void set_irq_ack(std::function<void(unsigned irq)> f) { irq_ack_ = std::move(f); }
   /// Interrupts taken so far.
   uint64_t interrupts() const { return interrupts_; }
+  /// Whether run() will return after the current instruction (request_stop, wfi, ebreak...); a
+  /// loop cut short only to take an interrupt goes on.
+  bool stop_requested() const { return until_ == 0 && (stop_requested_ || !irq_stop_); }
 
   /// Advances a sleeping core's clock to `cycle`, counting the gap as sleep.
   void sleep_until(uint64_t cycle);

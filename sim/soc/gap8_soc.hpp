@@ -69,7 +69,8 @@ struct SocConfig {
   std::function<void(const std::string&)> diagnostic_sink;
 };
 
-enum class StopReason { kExit, kCycleLimit };
+/// kBreak: a debugger asked run() to return (sim/debug): calling run() again resumes exactly.
+enum class StopReason { kExit, kCycleLimit, kBreak };
 
 struct RunResult {
   StopReason reason = StopReason::kExit;
@@ -126,6 +127,16 @@ class Gap8Soc {
     next_sample_ps_ = period_ps;
     sampler_ = std::move(f);
   }
+  /// The debugger (sim/debug/gdb_server.hpp). With debug halts on, an ebreak ends run() with
+  /// StopReason::kBreak instead of a fault. debug_break(core), called while `core` retires an
+  /// instruction, makes run() return after that instruction at the next point where the scheduling
+  /// can resume unchanged (the cluster finishes a group of same-cycle accesses first); the next
+  /// run() continues with the interrupted domain's target, so a run with stops takes exactly the
+  /// simulated cycles of one without.
+  void set_debug_halts(bool on);
+  void debug_break(sim::Core& core);
+  /// The core that stopped the last kBreak run (ebreak or debug_break), or nullptr.
+  sim::Core* break_core() const { return break_core_; }
 
  private:
   void on_exit(uint32_t status);
@@ -173,6 +184,14 @@ class Gap8Soc {
   std::array<uint64_t, 16> l2_counts_fc_{}, l2_counts_cl_{};  ///< per-window access counters of L2
   uint64_t sample_period_ps_ = 0, next_sample_ps_ = 0;
   std::function<void(uint64_t)> sampler_;
+  // The debugger's stop (debug_break) and what the interrupted run must resume.
+  enum class Resume : uint8_t { kNone, kFc, kCluster };
+  bool debug_halts_ = false;
+  bool break_ = false;
+  bool break_resumes_ = false;  ///< the stopped core had no other reason to stop there
+  sim::Core* break_core_ = nullptr;
+  Resume resume_ = Resume::kNone;
+  uint64_t resume_target_ = 0;  ///< cycles of the interrupted domain's run
 };
 
 }  // namespace gap8::soc
