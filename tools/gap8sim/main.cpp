@@ -13,6 +13,7 @@
 
 #include "sim/debug/gdb_server.hpp"
 #include "sim/error.hpp"
+#include "tools/gap8sim/write_file.hpp"
 #include "sim/observer.hpp"
 #include "sim/profile/budget.hpp"
 #include "sim/profile/profiler.hpp"
@@ -42,14 +43,6 @@ class TeeObserver final : public sim::RetireObserver {
   sim::RetireObserver* a_;
   sim::RetireObserver* b_;
 };
-
-bool write_file(const std::string& path, const std::string& text, const char* what) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (f != nullptr && std::fclose(f) != 0) ok = false;
-  if (!ok) spdlog::error("cannot write {} {}", what, path);
-  return ok;
-}
 
 void print_core_row(const sim::Core& c) {
   const sim::CoreStats& s = c.stats();
@@ -329,12 +322,12 @@ int run(int argc, char** argv) {
     if (!report_json_path.empty()) {
       profile::Json report = profile::report_json(*profiler, soc, r);
       power.add_to_report(report);
-      if (!write_file(report_json_path, report.dump() + "\n", "JSON report")) return static_cast<int>(ExitCode::kUsage);
+      if (!cli::write_file(report_json_path, report.dump() + "\n", "JSON report")) return static_cast<int>(ExitCode::kUsage);
     }
-    if (!report_csv_path.empty() && !write_file(report_csv_path, profile::report_csv(*profiler, r), "CSV report"))
+    if (!report_csv_path.empty() && !cli::write_file(report_csv_path, profile::report_csv(*profiler, r), "CSV report"))
       return static_cast<int>(ExitCode::kUsage);
     if (!timeline_path.empty() &&
-        !write_file(timeline_path, profile::timeline_json(*profiler).dump(0) + "\n", "timeline"))
+        !cli::write_file(timeline_path, profile::timeline_json(*profiler).dump(0) + "\n", "timeline"))
       return static_cast<int>(ExitCode::kUsage);
   }
   std::fflush(stdout);
@@ -358,7 +351,7 @@ int run(int argc, char** argv) {
         spdlog::info("budget: {}", profile::describe(b));
       }
     }
-    if (!junit_path.empty() && !write_file(junit_path, profile::junit_xml(results, prog.path), "JUnit file"))
+    if (!junit_path.empty() && !cli::write_file(junit_path, profile::junit_xml(results, prog.path), "JUnit file"))
       return static_cast<int>(ExitCode::kUsage);
     if (status != 0) return status;
     if (missing) return static_cast<int>(ExitCode::kBadInput);

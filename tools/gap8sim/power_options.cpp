@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "sim/error.hpp"
+#include "tools/gap8sim/write_file.hpp"
 #include "sim/power/operating_point.hpp"
 #include "sim/power/power_report.hpp"
 
@@ -33,14 +34,6 @@ uint64_t parse_duration_ps(const std::string& s) {
   else if (unit == "ms") scale = 1e9;
   if (scale == 0 || !(v > 0)) return 0;
   return static_cast<uint64_t>(std::llround(v * scale));
-}
-
-bool write_text(const std::string& path, const std::string& text, const char* what) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (f != nullptr && std::fclose(f) != 0) ok = false;
-  if (!ok) spdlog::error("cannot write {} {}", what, path);
-  return ok;
 }
 
 }  // namespace
@@ -144,10 +137,10 @@ int PowerOptions::finish(const std::string& program) {
   power::PowerSummaryOptions o{frames_, warnings_};
   if (table_) fmt::print("{}", power::power_table(*meter_, o));
   std::fflush(stdout);
-  if (!csv_.empty() && !write_text(csv_, power::waveform_csv(*meter_), "power CSV")) return static_cast<int>(ExitCode::kUsage);
-  if (!vcd_.empty() && !write_text(vcd_, power::waveform_vcd(*meter_, program), "power VCD"))
+  if (!csv_.empty() && !cli::write_file(csv_, power::waveform_csv(*meter_), "power CSV")) return static_cast<int>(ExitCode::kUsage);
+  if (!vcd_.empty() && !cli::write_file(vcd_, power::waveform_vcd(*meter_, program), "power VCD"))
     return static_cast<int>(ExitCode::kUsage);
-  if (!html_.empty() && !write_text(html_, power::waveform_html(*meter_, program), "power HTML"))
+  if (!html_.empty() && !cli::write_file(html_, power::waveform_html(*meter_, program), "power HTML"))
     return static_cast<int>(ExitCode::kUsage);
   return -1;
 }

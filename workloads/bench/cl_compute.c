@@ -8,7 +8,7 @@
 #include <stdio.h>
 
 #include "gap8_cluster.h"
-#include "xpulp.h"
+#include "bench_dot.h"
 
 #ifndef REPS
 #define REPS 1200
@@ -23,18 +23,6 @@ static int8_t B[N][KPAD] GAP8_L1_BSS __attribute__((aligned(4)));
 static int32_t C[M][N] GAP8_L1_BSS;
 static volatile uint32_t sums[8] GAP8_L1_BSS;
 
-static int32_t dot(const int8_t *a, const int8_t *b)
-{
-    int32_t acc = 0;
-    const int8_t *pa = a, *pb = b;
-    for (int k = 0; k < K; k += 4) {
-        int32_t va = XP_LW_PI(pa, 4);
-        int32_t vb = XP_LW_PI(pb, 4);
-        acc = __builtin_pulp_sdotsp4(va, vb, acc);
-    }
-    return acc;
-}
-
 static void worker(void *arg)
 {
     (void)arg;
@@ -43,7 +31,7 @@ static void worker(void *arg)
     for (int r = 0; r < REPS; r++)
         for (unsigned i = id; i < M; i += n)
             for (int j = 0; j < N; j++) {
-                int32_t v = dot(A[i], B[j]) + r;
+                int32_t v = bench_dot(A[i], B[j], K) + r;
                 C[i][j] = v;
                 s = s * 31u + (uint32_t)v;
             }

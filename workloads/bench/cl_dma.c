@@ -11,7 +11,7 @@
 
 #include "gap8_cluster.h"
 #include "gap8_dma.h"
-#include "xpulp.h"
+#include "bench_dot.h"
 
 #ifndef TILES
 #define TILES 48
@@ -28,18 +28,6 @@ static int8_t in[2][ROWS][K] GAP8_L1_BSS __attribute__((aligned(4)));
 static int8_t w[OUTS][K] GAP8_L1_BSS __attribute__((aligned(4)));
 static int32_t out[2][ROWS] GAP8_L1_BSS;
 static volatile int dma_in, dma_out;
-
-static int32_t dot(const int8_t *a, const int8_t *b)
-{
-    int32_t acc = 0;
-    const int8_t *pa = a, *pb = b;
-    for (int k = 0; k < K; k += 4) {
-        int32_t va = XP_LW_PI(pa, 4);
-        int32_t vb = XP_LW_PI(pb, 4);
-        acc = __builtin_pulp_sdotsp4(va, vb, acc);
-    }
-    return acc;
-}
 
 static void worker(void *arg)
 {
@@ -59,7 +47,7 @@ static void worker(void *arg)
             for (unsigned r = id; r < ROWS; r += n) {
                 int32_t s = 0;
                 for (unsigned o = 0; o < OUTS; o++)
-                    s += (dot(in[b][r], w[o]) >> (o & 3)) + (int32_t)rep;
+                    s += (bench_dot(in[b][r], w[o], K) >> (o & 3)) + (int32_t)rep;
                 out[b][r] = s;
             }
             gap8_team_barrier();
