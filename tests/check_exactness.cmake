@@ -10,8 +10,10 @@ execute_process(
   ERROR_VARIABLE err
   RESULT_VARIABLE rc
   TIMEOUT 300)
-# Host time is the one line that may differ between two runs.
+# Host time is the one line that may differ between two runs; the program's path depends on the
+# build tree, so only its file name is kept.
 string(REGEX REPLACE "host time[^\n]*\n" "" out "${out}")
+string(REGEX REPLACE "\nprogram +[^\n]*/([^/\n]+)\n" "\nprogram          \\1\n" out "${out}")
 set(out "exit ${rc}\n${out}")
 if("$ENV{GAP8SIM_UPDATE_EXACTNESS}" STREQUAL "1")
   file(WRITE "${RECORDING}" "${out}")
