@@ -88,12 +88,15 @@ bool Decoder::decode(uint32_t word, DecodedInsn& d) const {
       if ((row.tags & (tag::kLoad | tag::kStore)) && d.addr_mode == AddrMode::kNone)
         d.addr_mode = (row.tags & tag::kPostInc) ? AddrMode::kRs1 : AddrMode::kRs1Imm;
       d.touches = d.reads | d.writes;
+      d.rvc = d.len == 2;
+      d.mac = (row.tags & tag::kMac) != 0;
       return true;
     }
   }
   d.exec = exec_illegal;
   d.def = kIllegalDef;
   d.touches = 0;
+  d.rvc = d.mac = 0;
   return false;
 }
 

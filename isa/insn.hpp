@@ -117,7 +117,9 @@ struct DecodedInsn {
   uint8_t len = 4;        ///< 2 for a compressed instruction
   uint8_t timing_class = 0;  ///< owned by the core's timing (sim/core/timing.hpp)
   AddrMode addr_mode = AddrMode::kNone;
+  uint8_t rvc = 0;        ///< 1 for a compressed instruction (len == 2): the statistics add it as is
   uint16_t def = 0;       ///< index of the InsnDef in the decoder's table
+  uint8_t mac = 0;        ///< 1 for a MAC or dot-product row (tag kMac): added as is, like rvc
   uint32_t tags = 0;      ///< copy of the row's tags
   uint32_t touches = 0;   ///< reads | writes: the registers a load-use or mul hazard can hit
 };

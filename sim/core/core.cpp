@@ -296,8 +296,8 @@ template <bool kTrace>
   if (h.hwloop_armed) [[unlikely]]
     hwloop_step(pc);
   ++stats_.instructions;
-  stats_.compressed += d.len == 2;
-  stats_.mac_insns += (d.tags & isa::tag::kMac) != 0;
+  stats_.compressed += d.rvc;
+  stats_.mac_insns += d.mac;
   ++h.instret;
   h.cycle += cost;
   if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);
