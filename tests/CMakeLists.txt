@@ -70,7 +70,8 @@ if(GAP8SIM_HAVE_WORKLOADS)
   add_test(NAME install.consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_check
-            -DELF=${GAP8SIM_WORKLOADS_DIR}/demo/hello.elf -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+            -DELF=${GAP8SIM_WORKLOADS_DIR}/demo/hello.elf -DSANITIZE=${GAP8SIM_SANITIZE}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
   set(GAP8_TEST_DIR demo)
   gap8_test(hello EXIT 0 SOURCES hello.c)
   set(GAP8_TEST_DIR bench)
