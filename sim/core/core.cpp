@@ -209,6 +209,9 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       stats_.multicycle += t.hwloop_setup_cycles - 1;
       break;
     case TimingClass::kElw:
+      extra += t.elw_cycles - 1;
+      stats_.elw += t.elw_cycles - 1;
+      break;
     case TimingClass::kSimple:
       break;
   }

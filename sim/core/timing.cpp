@@ -41,13 +41,20 @@ const std::vector<TimingParams::Entry>& TimingParams::entries() {
       {"mret_cycles", &TimingParams::mret_cycles, "FACTS.md B CSR (gvsoc mret 5)"},
       {"trap_entry_cycles", &TimingParams::trap_entry_cycles, "[U] pipeline flush, as a taken branch"},
       {"hwloop_setup_cycles", &TimingParams::hwloop_setup_cycles, "FACTS.md B Hardware loops (DS16)"},
+      {"elw_cycles", &TimingParams::elw_cycles, "FACTS.md B p.elw [U]: gvsoc +2, CV1 4; as a load (wake-up: the EU's 8)"},
   };
   return kEntries;
+}
+
+uint32_t TimingParams::minimum(const std::string& name) {
+  const bool total = name.size() > 7 && name.compare(name.size() - 7, 7, "_cycles") == 0;
+  return total || name == "mul_result_latency" ? 1 : 0;
 }
 
 bool TimingParams::set(const std::string& name, uint32_t value) {
   for (const Entry& e : entries()) {
     if (name == e.name) {
+      if (value < minimum(name)) return false;
       this->*e.field = value;
       return true;
     }

@@ -68,6 +68,12 @@ struct TimingParams {
   uint32_t trap_entry_cycles = 3;
   /// Hardware-loop setup instructions: 1 cycle each (DS16 hwloop.tex).
   uint32_t hwloop_setup_cycles = 1;
+  /// A p.elw that completes (the event is there, or on its replay after the wake-up) [U]. The
+  /// sources disagree (FACTS.md B "p.elw"): gvsoc adds 2 cycles to every elw, CV1's cv.elw takes 4,
+  /// RTL18 issues it as a load. Default 1, as a load; the wake-up after a sleep is the event unit's
+  /// own latency (ClusterConfig::wakeup_latency 8 = gvsoc's reply 6 + 2), so gvsoc's +2 is not
+  /// counted twice. Cycles beyond the first go to the elw bucket.
+  uint32_t elw_cycles = 1;
 
   /// Cycles of a div/rem with this divisor (unsigned form: divisor as is; signed: |divisor|).
   uint32_t div_cycles(uint32_t divisor) const {
@@ -82,7 +88,10 @@ struct TimingParams {
     const char* source;
   };
   static const std::vector<Entry>& entries();
-  /// Sets a parameter by name; returns false if there is none.
+  /// The smallest value a parameter may take: 1 for the total cycles of an instruction (its issue
+  /// cycle is one of them) and for the mul result latency, else 0.
+  static uint32_t minimum(const std::string& name);
+  /// Sets a parameter by name; returns false if there is none or the value is below its minimum.
   bool set(const std::string& name, uint32_t value);
 };
 

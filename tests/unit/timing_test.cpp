@@ -273,7 +273,7 @@ TEST(Timing, ParametersAreSetByName) {
   EXPECT_TRUE(t.set("branch_taken_penalty", 0));
   EXPECT_EQ(t.branch_taken_penalty, 0u);
   EXPECT_FALSE(t.set("no_such_parameter", 1));
-  EXPECT_EQ(TimingParams::entries().size(), 14u);
+  EXPECT_EQ(TimingParams::entries().size(), 15u);
   for (const auto& e : TimingParams::entries()) {
     TimingParams u;
     EXPECT_TRUE(u.set(e.name, 12345)) << e.name;

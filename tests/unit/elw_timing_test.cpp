@@ -1,0 +1,72 @@
+// The p.elw timing parameter (sim/core/timing.hpp elw_cycles): every p.elw that completes costs
+// elw_cycles, the cycles beyond the first in the elw bucket; the minimum-value rule of --timing.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "isa/insn.hpp"
+#include "sim/core/timing.hpp"
+#include "sim/observer.hpp"
+#include "sim/soc/gap8_soc.hpp"
+
+#ifndef GAP8SIM_WORKLOADS_DIR  // set by tests/debug.cmake when the GAP8 programs are built
+#define GAP8SIM_WORKLOADS_DIR ""
+#endif
+
+namespace gap8 {
+namespace {
+
+/// Counts retired p.elw per core (a completed elw retires once; a blocked one does not retire).
+class ElwCounter final : public sim::RetireObserver {
+ public:
+  void retire(const sim::Core&, const isa::DecodedInsn& d, uint32_t, uint32_t) override {
+    if (d.tags & isa::tag::kElw) ++count;
+  }
+  uint64_t count = 0;
+};
+
+struct ElwRun {
+  uint64_t elw_bucket = 0, elw_retired = 0, instructions = 0;
+};
+
+ElwRun run_with(const std::string& elf, uint32_t elw_cycles) {
+  soc::SocConfig cfg;
+  cfg.stdout_sink = [](std::string_view) {};
+  EXPECT_TRUE(cfg.timing.set("elw_cycles", elw_cycles));
+  soc::Gap8Soc soc(cfg);
+  soc.load(elf);
+  ElwCounter counter;
+  for (unsigned c = 0; c < soc.cluster().cores(); ++c) soc.cluster().core(c).set_observer(&counter);
+  soc::RunResult r = soc.run(UINT64_MAX);
+  EXPECT_EQ(r.exit_status, 0u);
+  ElwRun out;
+  for (unsigned c = 0; c < soc.cluster().cores(); ++c) out.elw_bucket += soc.cluster().core(c).stats().elw;
+  out.elw_retired = counter.count;
+  out.instructions = r.cluster_instructions;
+  return out;
+}
+
+TEST(ElwTiming, EachCompletedElwCostsTheParameter) {
+  if (std::string(GAP8SIM_WORKLOADS_DIR).empty()) GTEST_SKIP() << "GAP8 programs not built";
+  // cl_fork_join: the cores wait in the dispatcher and at the team barrier, all through p.elw, and
+  // the program's result does not depend on how long a wait takes.
+  const std::string elf = std::string(GAP8SIM_WORKLOADS_DIR) + "/cluster/cl_fork_join.elf";
+  ElwRun a = run_with(elf, 1), b = run_with(elf, 4);
+  ASSERT_GT(a.elw_retired, 8u);
+  EXPECT_EQ(a.instructions, b.instructions);
+  EXPECT_EQ(a.elw_retired, b.elw_retired);
+  EXPECT_EQ(b.elw_bucket - a.elw_bucket, 3 * a.elw_retired);
+}
+
+TEST(ElwTiming, CyclesBelowOneAreRefused) {
+  sim::TimingParams t;
+  EXPECT_FALSE(t.set("elw_cycles", 0));
+  EXPECT_FALSE(t.set("mulh_cycles", 0));
+  EXPECT_FALSE(t.set("mul_result_latency", 0));
+  EXPECT_TRUE(t.set("load_use_stall", 0));  // a stall may be zero
+  EXPECT_TRUE(t.set("elw_cycles", 4));
+  EXPECT_EQ(t.elw_cycles, 4u);
+}
+
+}  // namespace
+}  // namespace gap8
