@@ -107,10 +107,6 @@ void Cluster::start_core(unsigned c, uint32_t pc) {
   if (on_activity_) on_activity_();
 }
 
-void Cluster::set_tracer(sim::Tracer* t) {
-  for (auto& c : cores_) c->set_tracer(t);
-}
-
 bool Cluster::any_running() const {
   for (const auto& c : cores_)
     if (c->state() == sim::CoreState::kRunning) return true;

@@ -129,7 +129,6 @@ class Cluster {
   /// A core's state in one line, for deadlock reports.
   std::string describe(unsigned core) const;
 
-  void set_tracer(sim::Tracer* t);
 
   /// The time of masters outside the cluster, in cluster cycles (the FC's clock, converted): cores
   /// started or woken by the FC begin at that time.

@@ -9,7 +9,7 @@
 #include "isa/bits.hpp"
 #include "isa/formats.hpp"
 #include "sim/core/perf_counters.hpp"
-#include "sim/trace.hpp"
+#include "sim/observer.hpp"
 
 namespace gap8::sim {
 
@@ -23,8 +23,6 @@ Core::Core(std::string name, uint32_t hartid, memory::AddressSpace& view,
 }
 
 Core::~Core() = default;
-
-void Core::set_tracer(Tracer* t) { tracer_ = t; }
 
 void Core::count_external(bool is_load, uint32_t cycles) {
   stats_.memory += cycles;
@@ -303,7 +301,7 @@ template <bool kTrace>
   stats_.mac_insns += d.mac;
   ++h.instret;
   h.cycle += cost;
-  if constexpr (kTrace) tracer_->retire(*this, d, pc, cost);
+  if constexpr (kTrace) observer_->retire(*this, d, pc, cost);
   h.pc = h.npc;
   return cost;
 }
@@ -360,7 +358,7 @@ uint32_t Core::step() {
   uint32_t cycles = 1;
   guarded([&] {
     const isa::DecodedInsn& d = fetch_fast(hart_.pc);
-    cycles = tracer_ != nullptr ? step_inline<true>(d) : step_inline<false>(d);
+    cycles = observer_ != nullptr ? step_inline<true>(d) : step_inline<false>(d);
   });
   return cycles;
 }
@@ -399,7 +397,7 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
       take_interrupt();
     irq_stop_ = false;
     bool done = guarded([&] {
-      if (tracer_ != nullptr)
+      if (observer_ != nullptr)
         stop_at_memory ? loop<true, true>() : loop<true, false>();
       else
         stop_at_memory ? loop<false, true>() : loop<false, false>();

@@ -24,7 +24,6 @@
 
 namespace gap8::sim {
 
-class Tracer;
 class RetireObserver;
 class PerfCounters;
 
@@ -76,9 +75,8 @@ class Core {
 
   void reset(uint32_t pc);
   void set_state(CoreState s) { state_ = s; }
-  void set_tracer(Tracer* t);
   /// Any observer of retired instructions (the tracer, the profiler); nullptr: the fast loop.
-  void set_observer(RetireObserver* o) { tracer_ = o; }
+  void set_observer(RetireObserver* o) { observer_ = o; }
   /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra).
   void set_icache(memory::ICache* c) {
     icache_ = c;
@@ -187,7 +185,7 @@ class Core {
   CoreStats stats_;
   std::unique_ptr<PerfCounters> perf_;
   CoreState state_ = CoreState::kOff;
-  RetireObserver* tracer_ = nullptr;
+  RetireObserver* observer_ = nullptr;
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 0;   ///< icache_->line_shift(), kept here (one load less per fetch)
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)

@@ -221,9 +221,9 @@ const sim::LoadedProgram& Gap8Soc::load(const std::string& elf_path) {
   return program_;
 }
 
-void Gap8Soc::set_tracer(sim::Tracer* t) {
-  fc_->set_tracer(t);
-  cluster_->set_tracer(t);
+void Gap8Soc::set_observer(sim::RetireObserver* o) {
+  fc_->set_observer(o);
+  for (unsigned c = 0; c < cluster_->cores(); ++c) cluster_->core(c).set_observer(o);
 }
 
 uint64_t Gap8Soc::l2_accesses_fc() const {

@@ -114,7 +114,9 @@ class Gap8Soc {
   Pmu& pmu() { return pmu_; }
   PeripheralReport& peripheral_report() { return report_; }
 
-  void set_tracer(sim::Tracer* t);
+  /// Any observer of retired instructions (the tracer, the profiler, the debugger) on all nine
+  /// cores; nullptr: the fast loop.
+  void set_observer(sim::RetireObserver* o);
 
   /// Data accesses to L2 by the FC and by the cluster cores (DMA traffic is in the engines' stats).
   uint64_t l2_accesses_fc() const;

@@ -156,8 +156,7 @@ Counts run_program(const std::string& elf, uint64_t break_every) {
   std::unique_ptr<Breaker> b;
   if (break_every != 0) {
     b = std::make_unique<Breaker>(soc, break_every);
-    soc.fc().set_observer(b.get());
-    for (unsigned i = 0; i < soc.cluster().cores(); ++i) soc.cluster().core(i).set_observer(b.get());
+    soc.set_observer(b.get());
   }
   Counts c;
   do {

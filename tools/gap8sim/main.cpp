@@ -282,8 +282,7 @@ int run(int argc, char** argv) {
     }
   }
   if (observer != nullptr) {
-    soc.fc().set_observer(observer);
-    for (unsigned c = 0; c < soc.cluster().cores(); ++c) soc.cluster().core(c).set_observer(observer);
+    soc.set_observer(observer);
   }
 
   power.attach(soc);
