@@ -15,6 +15,7 @@
 namespace gap8::power {
 
 using profile::Json;
+using profile::xml_escape;
 
 namespace {
 
@@ -72,19 +73,6 @@ std::string sanitize(const std::string& n) {
   return s.empty() ? "region" : s;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
 
 }  // namespace
 

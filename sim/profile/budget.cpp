@@ -124,23 +124,6 @@ std::string describe(const BudgetResult& r) {
                      what, r.measured, b.cycles, tol, r.excess(), pct);
 }
 
-namespace {
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-}  // namespace
-
 std::string junit_xml(const std::vector<BudgetResult>& results, const std::string& program) {
   unsigned failures = 0, errors = 0;
   for (const BudgetResult& r : results) {

@@ -44,6 +44,21 @@ std::string json_escape(std::string_view s) {
   return out;
 }
 
+std::string xml_escape(std::string_view s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\'': o += "&apos;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
 void Json::dump_to(std::string& out, int indent, int depth) const {
   auto newline = [&](int d) {
     if (indent <= 0) return;

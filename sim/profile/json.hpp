@@ -81,5 +81,7 @@ class Json {
 
 /// s with JSON string escapes, without the quotes.
 std::string json_escape(std::string_view s);
+/// s with XML/HTML escapes (& < > " '), for the JUnit file and the power page.
+std::string xml_escape(std::string_view s);
 
 }  // namespace gap8::profile
