@@ -18,6 +18,17 @@ Json stalls_json(const Breakdown& b) {
   return s;
 }
 
+/// One core's cycles, instructions, IPC over its awake cycles, and stall split.
+Json core_json(const std::string& name, const Breakdown& b) {
+  Json o = Json::object();
+  o.set("core", name);
+  o.set("cycles", b.cycles());
+  o.set("instructions", b.exec);
+  o.set("ipc", ratio(b.exec, b.cycles() - b.sleep - b.dma_wait));
+  o.set("stalls", stalls_json(b));
+  return o;
+}
+
 Json icache_json(const memory::ICacheConfig& c) {
   Json j = Json::object();
   j.set("size_bytes", c.size_bytes);
@@ -107,13 +118,7 @@ Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResul
   for (unsigned c = 0; c < p.cores().size(); ++c) {
     const Breakdown& b = p.total()[c];
     if (b.cycles() == 0 && b.exec == 0) continue;
-    Json o = Json::object();
-    o.set("core", p.cores()[c].name);
-    o.set("cycles", b.cycles());
-    o.set("instructions", b.exec);
-    o.set("ipc", ratio(b.exec, b.cycles() - b.sleep - b.dma_wait));
-    o.set("stalls", stalls_json(b));
-    cores.push(std::move(o));
+    cores.push(core_json(p.cores()[c].name, b));
   }
   j.set("cores", std::move(cores));
 
@@ -137,16 +142,7 @@ Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResul
     dma.set("l1_to_l2_bytes", r.dma.l1_to_l2);
     o.set("dma", std::move(dma));
     Json rc = Json::array();
-    for (unsigned c : region_cores(r)) {
-      const Breakdown& b = r.cores[c];
-      Json x = Json::object();
-      x.set("core", p.cores()[c].name);
-      x.set("cycles", b.cycles());
-      x.set("instructions", b.exec);
-      x.set("ipc", ratio(b.exec, b.cycles() - b.sleep - b.dma_wait));
-      x.set("stalls", stalls_json(b));
-      rc.push(std::move(x));
-    }
+    for (unsigned c : region_cores(r)) rc.push(core_json(p.cores()[c].name, r.cores[c]));
     o.set("cores", std::move(rc));
     regions.push(std::move(o));
   }
