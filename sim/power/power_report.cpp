@@ -37,6 +37,20 @@ const char* domain_label(Domain d) {
 }
 
 /// The silicon figure for this operating point, if the model has one (0: none).
+/// A window's per-frame and nano-drone figures, for the table and the JSON alike.
+struct FrameFigures {
+  double energy_per_frame_mj, frames_per_s, frames_per_j, drone_mw, share_percent;
+};
+FrameFigures frame_figures(const Energy& e, double t, unsigned frames, const PowerParams& p) {
+  FrameFigures f{};
+  f.energy_per_frame_mj = e.total() * 1e3 / frames;
+  f.frames_per_s = t > 0 ? frames / t : 0.0;
+  f.frames_per_j = e.total() > 0 ? frames / e.total() : 0.0;
+  f.drone_mw = p.drone_motors_mw + p.drone_electronics_mw + mw(e.total(), t);
+  f.share_percent = f.drone_mw > 0 ? mw(e.total(), t) / f.drone_mw * 100 : 0.0;
+  return f;
+}
+
 double silicon_chip_mw(const PowerMeter& m, bool& fitted) {
   const OperatingPoint& op = m.model().op();
   const PowerParams& p = m.model().params();
@@ -110,11 +124,11 @@ std::string power_table(const PowerMeter& m, const PowerSummaryOptions& o) {
                    mw(e.cl_leakage, t), mw(e.cl_background, t), mw(e.cl_cores, t), mw(e.tcdm, t), mw(e.cl_icache, t),
                    mw(e.dma, t));
   s += fmt::format("                   HyperRAM: standby {:.3f}, active {:.3f}\n", mw(e.dram_standby, t), mw(e.dram_active, t));
-  s += fmt::format("per frame        {:.4f} mJ, {:.2f} frames/s, {:.1f} frames/J\n", e.total() * 1e3 / frames,
-                   t > 0 ? frames / t : 0.0, e.total() > 0 ? frames / e.total() : 0.0);
-  double drone = p.drone_motors_mw + p.drone_electronics_mw + mw(e.total(), t);
+  const FrameFigures f = frame_figures(e, t, frames, p);
+  s += fmt::format("per frame        {:.4f} mJ, {:.2f} frames/s, {:.1f} frames/J\n", f.energy_per_frame_mj,
+                   f.frames_per_s, f.frames_per_j);
   s += fmt::format("nano-drone       AI-deck {:.2f}% of {:.0f} mW (motors {:.0f} mW, rest of the electronics {:.0f} mW)\n",
-                   drone > 0 ? mw(e.total(), t) / drone * 100 : 0.0, drone, p.drone_motors_mw, p.drone_electronics_mw);
+                   f.share_percent, f.drone_mw, p.drone_motors_mw, p.drone_electronics_mw);
   bool fitted = false;
   double si = silicon_chip_mw(m, fitted);
   if (si > 0 && win.found && win.name != "run")  // the silicon figure is one PULP-Dronet inference
@@ -185,9 +199,10 @@ Json power_json(const PowerMeter& m, const PowerSummaryOptions& o) {
   en.set("camera", e.domain[kCamera] * 1e3);
   en.set("total", e.total() * 1e3);
   j.set("energy_mj", en);
-  j.set("energy_per_frame_mj", e.total() * 1e3 / frames);
-  j.set("frames_per_s", t > 0 ? frames / t : 0.0);
-  j.set("frames_per_j", e.total() > 0 ? frames / e.total() : 0.0);
+  const FrameFigures f = frame_figures(e, t, frames, p);
+  j.set("energy_per_frame_mj", f.energy_per_frame_mj);
+  j.set("frames_per_s", f.frames_per_s);
+  j.set("frames_per_j", f.frames_per_j);
   Json c = Json::object();
   for (auto [k, v] : std::initializer_list<std::pair<const char*, double>>{
            {"soc_leakage", e.soc_leakage}, {"soc_background", e.soc_background}, {"fc_core", e.fc_core},
@@ -197,11 +212,10 @@ Json power_json(const PowerMeter& m, const PowerSummaryOptions& o) {
            {"dram_active", e.dram_active}})
     c.set(k, mw(v, t));
   j.set("components_mw", c);
-  double drone = p.drone_motors_mw + p.drone_electronics_mw + mw(e.total(), t);
   Json d = Json::object();
   d.set("motors_mw", p.drone_motors_mw);
   d.set("electronics_mw", p.drone_electronics_mw);
-  d.set("ai_deck_share_percent", drone > 0 ? mw(e.total(), t) / drone * 100 : 0.0);
+  d.set("ai_deck_share_percent", f.share_percent);
   j.set("drone", d);
   const Activity a = m.activity_end() - m.activity_start();
   Json act = Json::object();
