@@ -34,7 +34,10 @@ if(GDB_MULTIARCH)
   gap8sim_debug_test(disconnect --gdb ${GDB_MULTIARCH} --elf ${DBG_ELF}
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/disconnect.gdb --exit 0)
 else()
-  message(WARNING "gdb-multiarch not found: the GDB tests are skipped (tools/setup.sh installs it)")
+  # No silent pass: without GDB the GDB tests are one failing test that says why.
+  message(WARNING "gdb-multiarch not found: the GDB tests cannot run (tools/setup.sh installs it)")
+  add_test(NAME debug.gdb_multiarch_missing
+    COMMAND sh -c "echo 'gdb-multiarch not found: run tools/setup.sh' >&2; exit 1")
 endif()
 gap8sim_debug_test(malformed_packets --elf ${DBG_ELF} --raw --exit 76)
 gap8sim_debug_test(port_in_use --elf ${DBG_ELF} --port-in-use)
