@@ -27,34 +27,29 @@ TimingClass timing_class_of(uint32_t tags) {
 
 const std::vector<TimingParams::Entry>& TimingParams::entries() {
   static const std::vector<Entry> kEntries = {
-      {"load_use_stall", &TimingParams::load_use_stall, "FACTS.md B Load-use (RTL18 load_stall)"},
-      {"branch_taken_penalty", &TimingParams::branch_taken_penalty, "FACTS.md B Taken branch (CV1)"},
-      {"jump_penalty", &TimingParams::jump_penalty, "FACTS.md B jal/jalr (CV1)"},
-      {"jalr_dependency_stall", &TimingParams::jalr_dependency_stall, "FACTS.md B jal/jalr (RTL18 jr_stall)"},
-      {"unaligned_target_penalty", &TimingParams::unaligned_target_penalty, "FACTS.md B (CV1)"},
-      {"mul_result_latency", &TimingParams::mul_result_latency, "FACTS.md B mul [U]: RTL 1, gvsoc 2"},
-      {"mulh_cycles", &TimingParams::mulh_cycles, "FACTS.md B mulh (RTL18 riscv_mult)"},
-      {"div_base", &TimingParams::div_base, "FACTS.md B div/rem (gvsoc clz+3)"},
-      {"div_by_zero_cycles", &TimingParams::div_by_zero_cycles, "FACTS.md B div/rem (CV1 worst case)"},
-      {"misaligned_penalty", &TimingParams::misaligned_penalty, "FACTS.md B Misaligned (DS16)"},
-      {"csr_cycles", &TimingParams::csr_cycles, "FACTS.md B CSR (RTL18)"},
-      {"mret_cycles", &TimingParams::mret_cycles, "FACTS.md B CSR (gvsoc mret 5)"},
-      {"trap_entry_cycles", &TimingParams::trap_entry_cycles, "[U] pipeline flush, as a taken branch"},
-      {"hwloop_setup_cycles", &TimingParams::hwloop_setup_cycles, "FACTS.md B Hardware loops (DS16)"},
-      {"elw_cycles", &TimingParams::elw_cycles, "FACTS.md B p.elw [U]: gvsoc +2, CV1 4; as a load (wake-up: the EU's 8)"},
+      {"load_use_stall", &TimingParams::load_use_stall, "FACTS.md B Load-use (RTL18 load_stall)", 0},
+      {"branch_taken_penalty", &TimingParams::branch_taken_penalty, "FACTS.md B Taken branch (CV1)", 0},
+      {"jump_penalty", &TimingParams::jump_penalty, "FACTS.md B jal/jalr (CV1)", 0},
+      {"jalr_dependency_stall", &TimingParams::jalr_dependency_stall, "FACTS.md B jal/jalr (RTL18 jr_stall)", 0},
+      {"unaligned_target_penalty", &TimingParams::unaligned_target_penalty, "FACTS.md B (CV1)", 0},
+      {"mul_result_latency", &TimingParams::mul_result_latency, "FACTS.md B mul [U]: RTL 1, gvsoc 2", 1},
+      {"mulh_cycles", &TimingParams::mulh_cycles, "FACTS.md B mulh (RTL18 riscv_mult)", 1},
+      {"div_base", &TimingParams::div_base, "FACTS.md B div/rem (gvsoc clz+3)", 0},
+      {"div_by_zero_cycles", &TimingParams::div_by_zero_cycles, "FACTS.md B div/rem (CV1 worst case)", 1},
+      {"misaligned_penalty", &TimingParams::misaligned_penalty, "FACTS.md B Misaligned (DS16)", 0},
+      {"csr_cycles", &TimingParams::csr_cycles, "FACTS.md B CSR (RTL18)", 1},
+      {"mret_cycles", &TimingParams::mret_cycles, "FACTS.md B CSR (gvsoc mret 5)", 1},
+      {"trap_entry_cycles", &TimingParams::trap_entry_cycles, "[U] pipeline flush, as a taken branch", 1},
+      {"hwloop_setup_cycles", &TimingParams::hwloop_setup_cycles, "FACTS.md B Hardware loops (DS16)", 1},
+      {"elw_cycles", &TimingParams::elw_cycles, "FACTS.md B p.elw [U]: gvsoc +2, CV1 4; as a load (wake-up: the EU's 8)", 1},
   };
   return kEntries;
-}
-
-uint32_t TimingParams::minimum(const std::string& name) {
-  const bool total = name.size() > 7 && name.compare(name.size() - 7, 7, "_cycles") == 0;
-  return total || name == "mul_result_latency" ? 1 : 0;
 }
 
 bool TimingParams::set(const std::string& name, uint32_t value) {
   for (const Entry& e : entries()) {
     if (name == e.name) {
-      if (value < minimum(name)) return false;
+      if (value < e.min) return false;
       this->*e.field = value;
       return true;
     }

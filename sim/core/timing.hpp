@@ -86,11 +86,11 @@ struct TimingParams {
     const char* name;
     uint32_t TimingParams::*field;
     const char* source;
+    /// The smallest value it may take: 1 for an instruction's total cycles (its issue cycle is one
+    /// of them) and for the mul result latency, 0 for an added stall or penalty.
+    uint32_t min;
   };
   static const std::vector<Entry>& entries();
-  /// The smallest value a parameter may take: 1 for the total cycles of an instruction (its issue
-  /// cycle is one of them) and for the mul result latency, else 0.
-  static uint32_t minimum(const std::string& name);
   /// Sets a parameter by name; returns false if there is none or the value is below its minimum.
   bool set(const std::string& name, uint32_t value);
 };
