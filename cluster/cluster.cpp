@@ -42,7 +42,8 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
     cores_.push_back(std::make_unique<sim::Core>(fmt::format("CL{}", c), hartid, *v, decoder, timing));
     cores_.back()->set_icache(&icache_);
     // A core woken while another runs alone may bring an earlier access: the lone run must yield.
-    cores_.back()->set_wake_hook([this] {
+    cores_.back()->set_wake_hook([this, c] {
+      need_ |= 1u << c;  // a woken core is not at an access (it slept in one of its own runs)
       if (current_ != nullptr) current_->request_stop();
     });
     raw.push_back(cores_.back().get());
@@ -102,6 +103,8 @@ void Cluster::start_core(unsigned c, uint32_t pc) {
   sim::Core& core = *cores_[c];
   core.reset(pc);
   at_access_ &= ~(1u << c);
+  cal_.remove(c);
+  need_ |= 1u << c;
   core.sleep_until(external_now());  // the core was off until now; counted as sleep (clock-gated)
   powered_since_ = std::min(powered_since_, external_now());
   if (on_activity_) on_activity_();
@@ -147,10 +150,10 @@ void Cluster::check_halted(sim::Core& core) {
 }
 
 // Runs core c alone (see run_until) and records whether it stopped in front of a data access.
-void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
+[[gnu::always_inline]] inline void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
   sim::Core& core = *core_ptrs_[c];
   current_ = &core;
-  core.run(until, true, access_limit);
+  core.run_to_access(until, access_limit);
   current_ = nullptr;
   const sim::CoreState st = core.state();
   if (st == sim::CoreState::kHalted) [[unlikely]]
@@ -159,6 +162,19 @@ void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
     at_access_ |= 1u << c;
   else
     at_access_ &= ~(1u << c);
+  settle(c);
+}
+
+[[gnu::always_inline]] inline void Cluster::settle(unsigned c) {
+  const uint32_t bit = 1u << c;
+  cal_.remove(c);
+  need_ &= ~bit;
+  const sim::Core& core = *core_ptrs_[c];
+  if (core.state() != sim::CoreState::kRunning) return;
+  if (at_access_ & bit)
+    cal_.insert(c, core.cycle(), now_);
+  else
+    need_ |= bit;
 }
 
 // The commit phase of a group of same-cycle accesses (3b below): losers stall a cycle, winners run
@@ -171,6 +187,8 @@ void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
     sim::Core& core = *core_ptrs_[c];
     if (losers & (1u << c)) {
       core.stall(1, &sim::CoreStats::tcdm_conflict);
+      cal_.remove(c);
+      cal_.insert(c, core.cycle(), now_);
       continue;
     }
     run_alone(c, until, first + 1);
@@ -193,6 +211,16 @@ uint64_t Cluster::run_until(uint64_t until) {
   debug_stop_ = false;
   plain_stop_ = false;
   const unsigned n = cores();
+  // The calendar and need_ from the cores' states (something outside may have changed them since).
+  cal_.clear();
+  need_ = 0;
+  for (unsigned c = 0; c < n; ++c) {
+    if (core_ptrs_[c]->state() != sim::CoreState::kRunning) continue;
+    if (at_access_ & (1u << c))
+      cal_.insert(c, core_ptrs_[c]->cycle(), now_);
+    else
+      need_ |= 1u << c;
+  }
   // After a debug stop, the interrupted step goes on first, so that the scheduler's decisions
   // (and now_) are those of a run without the stop.
   const Resume r = resume_;
@@ -213,30 +241,45 @@ uint64_t Cluster::run_until(uint64_t until) {
     //    its next one: what it executes before that touches only its own registers. 2. Meanwhile,
     //    the earliest access (`first`, by the cores in `tied`) and the next one after it (`second`).
     //    A core woken by a run here joins in the next round, as it would a cycle later.
-    uint64_t first = UINT64_MAX, second = UINT64_MAX;
-    uint32_t tied = 0;
-    bool any = false;
-    for (unsigned c = 0; c < n; ++c) {
+    for (uint32_t r = need_; r != 0; r &= r - 1) {
+      const unsigned c = static_cast<unsigned>(std::countr_zero(r));
       sim::Core& core = *core_ptrs_[c];
-      if (core.state() != sim::CoreState::kRunning) continue;
+      if (core.state() != sim::CoreState::kRunning) {
+        need_ &= ~(1u << c);
+        continue;
+      }
       if (core.cycle() < now_) core.sleep_until(now_);  // woken for a cycle already under way
-      if (!(at_access_ & (1u << c)) && core.cycle() < until) {
+      if (core.cycle() < until) {
         run_alone(c, until, 0);
         if (stop_) return now_;
-        if (core.state() != sim::CoreState::kRunning) continue;
-      }
-      any = true;
-      const uint64_t tc = core.cycle();
-      if (tc < first) {
-        second = first;
-        first = tc;
-        tied = 1u << c;
-      } else if (tc == first) {
-        tied |= 1u << c;
-      } else if (tc < second) {
-        second = tc;
       }
     }
+    // Left in need_: running cores at or after `until` (not at an access), which only end the run.
+    // `first`: the earliest access, `tied`: the cores there, `second`: the earliest one after it.
+    uint64_t first = UINT64_MAX, second = UINT64_MAX;
+    uint32_t tied = 0;
+    if (cal_.far == 0) [[likely]] {
+      if (cal_.occupied != 0) {
+        const unsigned base = static_cast<unsigned>(now_ % Calendar::kSlots);
+        const uint64_t rot = std::rotr(cal_.occupied, static_cast<int>(base));
+        const unsigned off = static_cast<unsigned>(std::countr_zero(rot));
+        first = now_ + off;
+        tied = cal_.slot[(base + off) % Calendar::kSlots];
+        const uint64_t rest = rot & (rot - 1);
+        if (rest != 0) second = now_ + static_cast<unsigned>(std::countr_zero(rest));
+      }
+    } else {
+      for (uint32_t r = cal_.members; r != 0; r &= r - 1) first = std::min(first, cal_.at[std::countr_zero(r)]);
+      for (uint32_t r = cal_.members; r != 0; r &= r - 1) {
+        const unsigned c = static_cast<unsigned>(std::countr_zero(r));
+        if (cal_.at[c] == first)
+          tied |= 1u << c;
+        else
+          second = std::min(second, cal_.at[c]);
+      }
+    }
+    const bool any = cal_.members != 0 || need_ != 0;
+    if (need_ != 0) first = std::min(first, until);  // their cycles are >= until: the same decisions
     // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`.
     const uint64_t dma_at = dma_.busy() ? dma_.next_cycle(now_) : UINT64_MAX;
     if (!any && dma_at == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance

@@ -179,6 +179,48 @@ class Cluster {
   Resume resume_;
   std::function<void(sim::Core&)> halt_hook_;
   uint32_t at_access_ = 0;  ///< cores stopped in front of their next data access
+  // The scheduler's calendar of those accesses (valid during run_until, rebuilt when it starts): core
+  // c, at an access issuing at cycle t, sits in slot t % kSlots while t < now_ + kSlots (always the
+  // case but for long stalls: then in `far`). The earliest access and the next one after it are
+  // found from the occupied-slot mask, not by visiting every core.
+  struct Calendar {
+    static constexpr unsigned kSlots = 64;
+    std::array<uint32_t, kSlots> slot{};
+    uint64_t occupied = 0;  ///< bit s: slot s holds a core
+    uint32_t members = 0, far = 0;
+    std::array<uint64_t, ClusterCtrl::kCores> at{};  ///< each member's access cycle
+    void insert(unsigned c, uint64_t t, uint64_t now) {
+      at[c] = t;
+      members |= 1u << c;
+      if (t - now >= kSlots) {
+        far |= 1u << c;
+        return;
+      }
+      slot[t % kSlots] |= 1u << c;
+      occupied |= uint64_t{1} << (t % kSlots);
+    }
+    void remove(unsigned c) {
+      const uint32_t bit = 1u << c;
+      if (!(members & bit)) return;
+      members &= ~bit;
+      if (far & bit) {
+        far &= ~bit;
+        return;
+      }
+      const unsigned s = static_cast<unsigned>(at[c] % kSlots);
+      if ((slot[s] &= ~bit) == 0) occupied &= ~(uint64_t{1} << s);
+    }
+    void clear() {
+      for (uint64_t o = occupied; o != 0; o &= o - 1) slot[static_cast<unsigned>(__builtin_ctzll(o))] = 0;
+      occupied = 0;
+      members = far = 0;
+    }
+  };
+  Calendar cal_;
+  uint32_t need_ = 0;  ///< running cores not at an access (step 1 runs them), during run_until
+  /// Puts core c where its state says after a run: in the calendar (at an access), in need_ (running
+  /// otherwise) or nowhere (asleep, halted, off).
+  void settle(unsigned c);
   sim::Core* current_ = nullptr;  ///< the core running alone, if any
   std::array<std::array<uint64_t, TcdmInterconnect::kBanks>, ClusterCtrl::kCores> bank_accesses_{};
   std::function<uint64_t()> external_now_;

@@ -51,7 +51,6 @@ void Core::reset(uint32_t pc) {
   hart_.npc = pc;
   state_ = CoreState::kRunning;
   load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = prev_writes_ = 0;
-  redirect_unaligned_ = false;
 }
 
 void Core::fault(const std::string& what) const {
@@ -96,6 +95,7 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   }
   decoder_.decode(word, d);
   d.timing_class = static_cast<uint8_t>(timing_class_of(d.tags));
+  if (d.len == 4) d.touches |= kRedirectBit;  // a 4-byte instruction pays for an unaligned redirect
   code_cache_->ram().note_code(code_ram_offset_ + off, d.len);
   return d;
 }
@@ -145,21 +145,21 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
         ++stats_.taken_branches;
         extra += t.branch_taken_penalty;
         stats_.branch += t.branch_taken_penalty;
-        redirect_unaligned_ = (h.npc & 2) != 0;
+        hazard_mask_ |= (h.npc >> 1) & kRedirectBit;
       }
       break;
     case TimingClass::kJal:
       ++stats_.jumps;
       extra += t.jump_penalty;
       stats_.jump += t.jump_penalty;
-      redirect_unaligned_ = (h.npc & 2) != 0;
+      hazard_mask_ |= (h.npc >> 1) & kRedirectBit;
       break;
     case TimingClass::kJalr: {
       ++stats_.jumps;
       uint32_t e = t.jump_penalty + ((prev_writes_ & isa::reg_bit(d.rs1)) ? t.jalr_dependency_stall : 0);
       extra += e;
       stats_.jump += e;
-      redirect_unaligned_ = (h.npc & 2) != 0;
+      hazard_mask_ |= (h.npc >> 1) & kRedirectBit;
       break;
     }
     case TimingClass::kMul:
@@ -185,7 +185,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
     case TimingClass::kMret:
       extra += t.mret_cycles - 1;
       stats_.multicycle += t.mret_cycles - 1;
-      redirect_unaligned_ = (h.npc & 2) != 0;
+      hazard_mask_ |= (h.npc >> 1) & kRedirectBit;
       if (irq_ready()) set_irq_lines(h.mip);
       break;
     case TimingClass::kTrapEntry:
@@ -250,20 +250,19 @@ template <bool kTrace>
       stats_.imiss += s;
     }
   }
-  if (d.touches & hazard_mask_) [[unlikely]] {
-    const bool load_use = (d.touches & load_rd_mask_) != 0;
-    uint32_t s = load_use ? t.load_use_stall : t.mul_result_latency - 1;
-    (load_use ? stats_.load_use : stats_.multicycle) += s;
-    cost += s;
-  }
-  if (redirect_unaligned_) [[unlikely]] {
-    if (d.len == 4) {
+  if (const uint32_t hit = d.touches & hazard_mask_) [[unlikely]] {
+    if (hit & ~kRedirectBit) {
+      const bool load_use = (d.touches & load_rd_mask_) != 0;
+      uint32_t s = load_use ? t.load_use_stall : t.mul_result_latency - 1;
+      (load_use ? stats_.load_use : stats_.multicycle) += s;
+      cost += s;
+    }
+    if (hit & kRedirectBit) {  // a 4-byte instruction at a 2-byte aligned jump target
       cost += t.unaligned_target_penalty;
       stats_.jump += t.unaligned_target_penalty;
     }
-    redirect_unaligned_ = false;
   }
-  hazard_mask_ = 0;  // set again by this instruction if it is a load or a mul
+  hazard_mask_ = 0;  // set again by this instruction if it is a load or a mul, or redirects
   uint32_t divisor = 0;
   if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
     // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
@@ -382,7 +381,6 @@ void Core::take_interrupt() {
   hart_.cycle += timing_.trap_entry_cycles;
   stats_.multicycle += timing_.trap_entry_cycles;
   load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = prev_writes_ = 0;
-  redirect_unaligned_ = false;
   icache_line_ = ~0u;
 }
 
@@ -410,6 +408,23 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
     }
     return hart_.cycle;
   }
+}
+
+[[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {
+  if (observer_ != nullptr || irq_ready() || state_ != CoreState::kRunning) [[unlikely]]
+    return run(until, true, access_limit);
+  at_access_ = false;
+  until_ = until;
+  access_limit_ = access_limit;
+  stop_requested_ = false;
+  irq_stop_ = false;
+  // As run()'s loop: after an illegal CSR trapped, or when the loop was cut short for an interrupt
+  // alone, the general entry goes on (it takes the interrupt first).
+  if (!guarded([&] { loop<false, true>(); })) [[unlikely]]
+    return run(until, true, access_limit);
+  if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning && !at_access_) [[unlikely]]
+    return run(until, true, access_limit);
+  return hart_.cycle;
 }
 
 void Core::sleep_until(uint64_t cycle) {

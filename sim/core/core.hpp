@@ -91,6 +91,10 @@ class Core {
   /// access_limit (the cluster's scheduler runs a core alone while its data accesses come before
   /// every other core's: data accesses are the only instructions that interact with other cores).
   uint64_t run(uint64_t until, bool stop_at_memory = false, uint64_t access_limit = 0);
+  /// run(until, true, access_limit) for the cluster's scheduler, which calls it at nearly every data
+  /// access of every core: the plain loop entered directly when there is no observer and no
+  /// interrupt to take (the general entry otherwise). Same results as run().
+  uint64_t run_to_access(uint64_t until, uint64_t access_limit);
   /// After run(..., true): whether it stopped in front of a data access, and its address.
   bool stopped_at_access() const { return at_access_; }
   uint32_t pending_access_addr() const { return access_addr_; }
@@ -209,9 +213,12 @@ class Core {
   // Pipeline state carried between instructions.
   uint32_t load_rd_mask_ = 0;   ///< rd of a load in the previous instruction
   uint32_t mul_rd_mask_ = 0;    ///< rd of a mul in the previous instruction
-  uint32_t hazard_mask_ = 0;    ///< load_rd_mask_ | mul_rd_mask_ of the previous instruction, else 0
+  /// Bit 0 of hazard_mask_ and of DecodedInsn::touches (x0's bit, never a register hazard): the
+  /// previous instruction jumped to a 2-byte aligned target / this instruction is 4 bytes long. One
+  /// test of touches & hazard_mask_ covers the load-use, mul and unaligned-target rules.
+  static constexpr uint32_t kRedirectBit = 1;
+  uint32_t hazard_mask_ = 0;    ///< load_rd_mask_ | mul_rd_mask_ | kRedirectBit of the previous instruction
   uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
-  bool redirect_unaligned_ = false;  ///< previous instruction jumped to a 2-byte aligned target
   bool blocked_ = false;             ///< set by block() during the current instruction
   uint32_t blocked_regs_[32] = {};  ///< the registers when block() was called
   uint64_t CoreStats::*sleep_bucket_ = &CoreStats::sleep;  ///< where the current sleep is counted
