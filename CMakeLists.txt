@@ -45,6 +45,7 @@ add_library(libgap8sim STATIC
   cluster/cluster_ctrl.cpp
   cluster/event_unit.cpp
   cluster/tcdm_interconnect.cpp
+  cluster/tcdm_port.cpp
   dma/mchan.cpp
   dma/udma.cpp
   dma/udma_streams.cpp

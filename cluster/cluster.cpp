@@ -14,7 +14,8 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
       ctrl_([this](unsigned c, uint32_t pc) { start_core(c, pc); }),
       icache_("cluster icache", config.icache),
       dma_(config.dma, dma_view_, tcdm_, kTcdmBase),
-      xbar_(config.cores + config.dma.tcdm_ports) {
+      xbar_(config.cores + config.dma.tcdm_ports + 1),
+      ext_id_(config.cores + config.dma.tcdm_ports) {
   if (config.cores == 0 || config.cores > ClusterCtrl::kCores)
     throw std::invalid_argument("a GAP8 cluster has 1 to 8 cores");
   std::vector<sim::Core*> raw;
@@ -87,7 +88,7 @@ Cluster::Cluster(const ClusterConfig& config, const isa::Decoder& decoder, const
 }
 
 void Cluster::map_into_external(memory::AddressSpace& view, uint32_t latency) {
-  view.map_ram(kTcdmBase, kTcdmSize, tcdm_, 0, latency, "cluster L1");
+  view.map_ram_timed(kTcdmBase, kTcdmSize, tcdm_, 0, latency, "cluster L1", fc_port_);
   view.map_device(kTcdmBase + kTasOffset, kTcdmSize, tas_, latency, "cluster L1 test-and-set");
   view.map_device(kPeriphBase + kCtrlOffset, kCtrlSize, ctrl_, latency, "cluster control");
   view.map_device(kPeriphBase + kEuGlobalOffset, kEuGlobalSize, eu_.global_view(), latency,
@@ -280,22 +281,38 @@ uint64_t Cluster::run_until(uint64_t until) {
     }
     const bool any = cal_.members != 0 || need_ != 0;
     if (need_ != 0) first = std::min(first, until);  // their cycles are >= until: the same decisions
-    // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`.
+    // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`; the FC's
+    // request (cluster/tcdm_port.hpp), if one is waiting, at `ext_at`.
     const uint64_t dma_at = dma_.busy() ? dma_.next_cycle(now_) : UINT64_MAX;
-    if (!any && dma_at == UINT64_MAX) break;  // every core sleeps or is off: nothing to advance
-    if (std::min(first, dma_at) >= until) {
+    const uint64_t ext_at = ext_.pending ? std::max(ext_.cycle, now_) : UINT64_MAX;
+    if (!any && dma_at == UINT64_MAX && ext_at == UINT64_MAX) break;  // nothing to advance
+    if (std::min({first, dma_at, ext_at}) >= until) {
       now_ = until;
       break;
     }
-    if (dma_at < first) {
+    if (dma_at < std::min(first, ext_at)) {
       // No core reaches a bank before `first`: the DMA runs alone until then (or until a transfer
       // ends, whose event may wake a core).
-      now_ = dma_.run_alone(std::max(now_, dma_at), std::min(first, until));
+      now_ = dma_.run_alone(std::max(now_, dma_at), std::min({first, until, ext_at}));
       continue;
     }
+    if (ext_at < first) {
+      // The FC's request before any core's: it meets at most the DMA's beats of that cycle.
+      now_ = ext_at;
+      xbar_.post(ext_id_, ext_.bank);
+      const uint32_t dma_posted = dma_at == now_ ? dma_.post(now_, xbar_, n) : 0;
+      const uint32_t losers = dma_posted != 0 ? xbar_.arbitrate() : (xbar_.clear(), 0u);
+      if (dma_at == now_) dma_.commit(now_, dma_posted, losers >> n);
+      if (losers & (1u << ext_id_)) {
+        ext_.cycle = now_ + 1;
+        continue;
+      }
+      grant_external();
+      return now_;
+    }
     now_ = first;
-    second = std::min(second, dma_at);
-    if ((tied & (tied - 1)) == 0 && dma_at != first) {
+    second = std::min({second, dma_at, ext_at});
+    if ((tied & (tied - 1)) == 0 && dma_at != first && ext_at != first) {
       // 3a. One core alone is earliest: no other access can meet its accesses in a bank until
       //     cycle `second`, so it runs on, accesses included, until its next access at or after
       //     `second` (or until someone is woken, which may bring an earlier access).
@@ -326,11 +343,29 @@ uint64_t Cluster::run_until(uint64_t until) {
       }
     }
     uint32_t dma_posted = dma_at == first ? dma_.post(now_, xbar_, n) : 0;
-    uint32_t losers = ((requested & (requested - 1)) != 0 || (requested != 0 && dma_posted != 0))
+    const bool ext_here = ext_at == first;
+    if (ext_here) xbar_.post(ext_id_, ext_.bank);
+    const bool others = dma_posted != 0 || ext_here;  // requesters besides the cores
+    uint32_t losers = ((requested & (requested - 1)) != 0 || (requested != 0 && others) ||
+                       (ext_here && dma_posted != 0))
                           ? xbar_.arbitrate()
                           : (xbar_.clear(), 0u);
     if (dma_at == first) dma_.commit(now_, dma_posted, losers >> n);
-    if (!commit_group(tied, losers, first, until)) return now_;
+    bool granted = false;
+    if (ext_here) {
+      if (losers & (1u << ext_id_))
+        ext_.cycle = first + 1;
+      else
+        granted = true;
+    }
+    if (!commit_group(tied, losers, first, until)) {
+      if (granted) grant_external();  // (a stop in the group: the grant stands)
+      return now_;
+    }
+    if (granted) {
+      grant_external();
+      return now_;
+    }
   }
   return now_;
 }

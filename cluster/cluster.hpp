@@ -29,6 +29,7 @@
 #include "cluster/cluster_ctrl.hpp"
 #include "cluster/event_unit.hpp"
 #include "cluster/tcdm_interconnect.hpp"
+#include "cluster/tcdm_port.hpp"
 #include "dma/mchan.hpp"
 #include "memory/address_space.hpp"
 #include "memory/icache.hpp"
@@ -126,6 +127,25 @@ class Cluster {
   /// and the DMA is idle.
   uint64_t next_ready() const;
 
+  /// True while the cluster can contend with an outside access to L1: a core runs or the DMA moves.
+  bool busy() const { return any_running() || dma_.busy(); }
+  /// The FC's requests to the TCDM interconnect (cluster/tcdm_port.hpp): the current outside time
+  /// in cluster cycles; post a request for bank `bank` at cycle `cycle` (>= now()); whether one is
+  /// waiting and its cycle; the grant, taken once (false while it is not granted).
+  uint64_t external_cycle_now() const { return external_now_ ? external_now_() : now_; }
+  void post_external(uint64_t cycle, unsigned bank) {
+    ext_ = {true, false, cycle, bank, 0};
+  }
+  bool external_pending() const { return ext_.pending; }
+  uint64_t external_cycle() const { return ext_.cycle; }
+  bool take_external_grant(uint64_t& cycle) {
+    if (!ext_.granted) return false;
+    ext_.granted = false;
+    cycle = ext_.grant;
+    return true;
+  }
+  TcdmPort& fc_port() { return fc_port_; }
+
   /// A core's state in one line, for deadlock reports.
   std::string describe(unsigned core) const;
 
@@ -157,6 +177,20 @@ class Cluster {
   memory::AddressSpace dma_view_{"cluster DMA"};
   dma::Mchan dma_;
   TcdmInterconnect xbar_;
+  unsigned ext_id_;  ///< the FC's requester number in xbar_ (after the cores and the DMA's ports)
+  struct External {
+    bool pending = false, granted = false;
+    uint64_t cycle = 0;  ///< the cycle it requests (again, after a lost arbitration)
+    unsigned bank = 0;
+    uint64_t grant = 0;  ///< the cycle it was granted
+  } ext_;
+  TcdmPort fc_port_{*this, tcdm_};
+  /// The request was granted at now_: run_until returns (the SoC replays the FC's access).
+  void grant_external() {
+    ext_.pending = false;
+    ext_.granted = true;
+    ext_.grant = now_;
+  }
   std::function<void(uint64_t, unsigned)> fc_dma_notify_;  ///< (cluster cycle, event 8 or 9)
   std::function<void()> fc_dma_block_;
   std::function<void(uint64_t)> fc_dma_wake_;

@@ -3,7 +3,8 @@
 // Protocol (gap8/FACTS.md C "Cluster TCDM"; REFERENCE.md "one bank conflict stalls the losing access
 // one cycle"): the 64 KB TCDM is 16 word-interleaved banks, bank = (address >> 2) & 15. Each bank
 // serves one access per cycle. Every cycle runs in fixed phases:
-//   1. post:      each requester (a core, later a DMA port or the FC) posts at most one request;
+//   1. post:      each requester (a core, a DMA port, the FC through cluster/tcdm_port.hpp) posts at
+//                 most one request;
 //   2. arbitrate: per bank, one requester is granted, round-robin: the bank's priority pointer
 //                 starts after the last requester it granted;
 //   3. observe:   the losers stall one cycle and post again the next cycle;

@@ -43,7 +43,19 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w->latency = latency;
   w->name = std::move(name);
   w->bank_counts = bank_counts;
+  w->fast_size = size;
   windows_.push_back(std::move(w));
+  relink();
+}
+
+void AddressSpace::map_ram_timed(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
+                                 std::string name, Device& port) {
+  map_ram(base, size, ram, offset, latency, std::move(name));
+  for (auto& w : windows_)
+    if (w->base == base && w->ram == &ram) {
+      w->fast_size = 0;
+      w->timed = &port;
+    }
   relink();
 }
 
@@ -117,6 +129,13 @@ uint32_t AddressSpace::access(uint32_t addr, uint32_t value, unsigned size, bool
     return v;
   }
   if (count_latency) stall_ += w->latency - 1;
+  if (count_latency && w->timed != nullptr) {  // the port performs the access (RAM behind it)
+    if (write) {
+      w->timed->write(off, value, size, who_);
+      return 0;
+    }
+    return w->timed->read(off, size, who_);
+  }
   if (w->host != nullptr) {
     if (count_latency && w->bank_counts != nullptr) ++w->bank_counts[(off >> 2) & 15];
     if (write) {

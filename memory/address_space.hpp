@@ -39,6 +39,12 @@ struct Window {
   /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15), or nullptr:
   /// the cluster counts each core's accesses to each TCDM bank here.
   uint64_t* bank_counts = nullptr;
+  /// The inline path serves accesses inside [base, base + fast_size): `size` for plain RAM, 0 for a
+  /// device (and the unmapped sentinel) and for RAM behind a timed port.
+  uint32_t fast_size = 0;
+  /// RAM whose timed accesses (a core's loads and stores, not the loader's or the debugger's) go
+  /// through this device first: the FC's port into the cluster's TCDM interconnect.
+  Device* timed = nullptr;
 };
 
 class AddressSpace {
@@ -56,6 +62,10 @@ class AddressSpace {
   void map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
                std::string name, uint64_t* bank_counts = nullptr);
   void map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency, std::string name);
+  /// Maps RAM like map_ram, but the owner's timed accesses go through `port` (Window::timed), which
+  /// performs them; the loader, find_ram and the debugger see plain RAM.
+  void map_ram_timed(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
+                     std::string name, Device& port);
 
   /// The window holding addr, or nullptr.
   const Window* find(uint32_t addr) const;
@@ -77,7 +87,7 @@ class AddressSpace {
   T load(uint32_t addr) {
     const Window* w = chunks_[addr >> kChunkBits];
     uint32_t off = addr - w->base;
-    if (w->host != nullptr && uint64_t{off} + sizeof(T) <= w->size) [[likely]] {
+    if (uint64_t{off} + sizeof(T) <= w->fast_size) [[likely]] {
       T v;
       std::memcpy(&v, w->host + off, sizeof(T));
       stall_ += w->latency - 1;
@@ -91,7 +101,7 @@ class AddressSpace {
   void store(uint32_t addr, T value) {
     const Window* w = chunks_[addr >> kChunkBits];
     uint32_t off = addr - w->base;
-    if (w->host != nullptr && uint64_t{off} + sizeof(T) <= w->size) [[likely]] {
+    if (uint64_t{off} + sizeof(T) <= w->fast_size) [[likely]] {
       std::memcpy(w->host + off, &value, sizeof(T));
       w->ram->note_store(w->ram_offset + off, sizeof(T));
       stall_ += w->latency - 1;

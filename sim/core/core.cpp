@@ -241,10 +241,9 @@ template <bool kTrace>
   const TimingParams& t = timing_;
   const uint32_t pc = h.pc;
   uint32_t cost = 1;
-  if (icache_ != nullptr) {
-    uint32_t line = pc >> icache_shift_;
-    if (line != icache_line_) [[unlikely]] {
-      icache_line_ = line;
+  if (const uint32_t line = pc >> icache_shift_; line != icache_line_) [[unlikely]] {
+    icache_line_ = line;  // without an icache the shift is 31: one "line" for every GAP8 address
+    if (icache_ != nullptr) {
       uint32_t s = icache_->fetch(pc, h.cycle);
       cost += s;
       stats_.imiss += s;
@@ -279,9 +278,14 @@ template <bool kTrace>
       blocked_ = false;
       std::memcpy(h.x, blocked_regs_, sizeof h.x);  // as they were when the device blocked: before any write of the insn
       h.npc = pc;
-      state_ = CoreState::kSleeping;
       until_ = 0;
       view_.take_stall_cycles();
+      if (retry_) {  // runs again at the next run(): only the stalls before its issue happened
+        retry_ = false;
+        h.cycle += cost - 1;
+        return cost - 1;
+      }
+      state_ = CoreState::kSleeping;
       h.cycle += cost;
       stats_.elw += cost;
       return cost;

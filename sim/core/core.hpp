@@ -81,7 +81,7 @@ class Core {
   void set_icache(memory::ICache* c) {
     icache_ = c;
     icache_line_ = ~0u;
-    icache_shift_ = c != nullptr ? c->line_shift() : 0;
+    icache_shift_ = c != nullptr ? c->line_shift() : 31;
   }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
@@ -141,6 +141,14 @@ class Core {
     sleep_bucket_ = bucket;
     std::memcpy(blocked_regs_, hart_.x, sizeof blocked_regs_);
   }
+  /// Called by a device during the current access when it cannot be served yet (the FC's access to
+  /// the cluster's L1 waits for the cluster to reach its cycle): the instruction is undone as for
+  /// block(), but the core stays running and run() returns; the next run() executes it again. The
+  /// stalls it met before issuing (icache, load-use) stay counted and are not counted again.
+  void retry() {
+    block();
+    retry_ = true;
+  }
   /// The bucket the current (or next) sleep is counted in.
   uint64_t CoreStats::*sleep_bucket() const { return sleep_bucket_; }
   /// Wakes a sleeping core so that it issues again at `cycle` (its clock jumps there; the gap is
@@ -191,7 +199,7 @@ class Core {
   CoreState state_ = CoreState::kOff;
   RetireObserver* observer_ = nullptr;
   memory::ICache* icache_ = nullptr;
-  unsigned icache_shift_ = 0;   ///< icache_->line_shift(), kept here (one load less per fetch)
+  unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
   uint64_t until_ = 0;
   uint64_t access_limit_ = 0;
@@ -220,6 +228,7 @@ class Core {
   uint32_t hazard_mask_ = 0;    ///< load_rd_mask_ | mul_rd_mask_ | kRedirectBit of the previous instruction
   uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
   bool blocked_ = false;             ///< set by block() during the current instruction
+  bool retry_ = false;               ///< set by retry(): the blocked instruction runs again, no sleep
   uint32_t blocked_regs_[32] = {};  ///< the registers when block() was called
   uint64_t CoreStats::*sleep_bucket_ = &CoreStats::sleep;  ///< where the current sleep is counted
   bool refund_ = false;              ///< set by refund_store() during the current store

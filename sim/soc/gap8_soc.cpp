@@ -131,6 +131,8 @@ Gap8Soc::Gap8Soc(SocConfig config)
   // cluster yields, so the FC runs from its wake-up time instead of after the cluster's whole
   // slice (which, with the FC asleep, extends to the end of the run).
   fc_->set_wake_hook([this] { cluster_->stop(); });
+  // The FC's loads and stores to L1 are arbitrated with the cluster's (cluster/tcdm_port.hpp).
+  cluster_->fc_port().set_master(fc_.get(), fc_period_ps_, cl_period_ps_);
   fc_eu_.set_external_clock([this] { return ceil_div(cl_ps(), fc_period_ps_); });
 
   // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 (ELE) or
@@ -299,6 +301,14 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       if (break_core_ == &fc && break_resumes_) resume_ = Resume::kFc;
       return stopped;
     }
+    if (cl.external_pending()) {
+      // The FC waits for its L1 access to be arbitrated: the cluster runs through that cycle
+      // (and the ones after it, while the request loses), then the FC replays the access.
+      resume_target_ = cl.external_cycle() + 1;
+      cl.run_until(resume_target_);
+      if (break_ && !cl.plain_stopped()) resume_ = Resume::kCluster;
+      continue;
+    }
     bool fc_active = fc.state() == sim::CoreState::kRunning;
     if (fc.state() == sim::CoreState::kHalted) {
       if (debug_halts_) {
@@ -337,7 +347,9 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       resume_target_ = ceil_div(target, fc_period_ps_);
       fc.run(resume_target_);
     } else {
-      uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
+      // The cluster never runs ahead of a running FC (here t_fc > t_cl), so that the FC's accesses
+      // to L1 find the cluster behind them and can be arbitrated in their cycle (tcdm_port.hpp).
+      uint64_t target = fc_active ? std::min(limit_ps, t_fc) : limit_ps;
       target = std::min(target, t_ev);
       if (sampler_) target = std::min(target, next_sample_ps_);
       resume_target_ = ceil_div(target, cl_period_ps_);

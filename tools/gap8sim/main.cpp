@@ -76,6 +76,10 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
   const sim::CoreStats& s = soc.fc().stats();
   fmt::print("FC loads {}, stores {}, branches {} ({} taken)\n", s.loads, s.stores, s.branches,
              s.taken_branches);
+  if (const auto& p = soc.cluster().fc_port().stats(); p.accesses != 0)
+    fmt::print("FC to L1         {} accesses: {} arbitrated with the cluster ({} cluster cycles lost), "
+               "{} uncontended after the cluster\n",
+               p.accesses, p.arbitrated, p.conflict_cycles, p.late);
   fmt::print("host time        {:.3f} s ({:.1f} MIPS)\n", host_s, mips);
 }
 

@@ -13,3 +13,4 @@ gap8_test(cl_unmodelled EXIT 70 SOURCES cl_unmodelled.c
           STDERR "load of 4 bytes at unmapped address 0x10200440 \\(PC 0x1c[0-9a-f]+, core CL0\\)")
 gap8_test(cl_timing     EXIT 0 SOURCES cl_timing.c cl_timing_cases.S)
 gap8_test(cl_contention EXIT 0 SOURCES cl_contention.c cl_contention_loop.S)
+gap8_test(cl_fc_port    EXIT 0 SOURCES cl_fc_port.c)
