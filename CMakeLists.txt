@@ -46,6 +46,7 @@ add_library(libgap8sim STATIC
   cluster/event_unit.cpp
   cluster/tcdm_interconnect.cpp
   dma/mchan.cpp
+  dma/hyperbus_memories.cpp
   dma/udma.cpp
   dma/udma_streams.cpp
   isa/decoder.cpp

@@ -19,6 +19,10 @@ constexpr const char* kPeriphNames[] = {"LVDS", "SPIM0", "SPIM1", "HyperBus", "U
                                         "L2 copy", "I2S", "CPI"};
 bool modelled(unsigned p) { return p != 0 && p != 8; }  // all but LVDS and I2S
 constexpr uint32_t kCpiEnable = 1u << 31;
+// HyperBus custom registers (index from +0x20): EXT_ADDR 0, MEM_CFG3 5 (HyperRAM, CS0), MEM_CFG7 9
+// (HyperFlash, CS1); bit 3 of MEM_CFG3/7 (CRT0/CRT1) selects the register space (udma_hyper_v1.h).
+constexpr unsigned kMemCfg3 = 5, kMemCfg7 = 9;
+constexpr uint32_t kCrt = 1u << 3;
 uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 }  // namespace
 
@@ -26,7 +30,10 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
     : config_(config),
       l2_(l2),
       l2_base_(l2_base),
-      soc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc_mhz))) {
+      soc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc_mhz))),
+      ram_regs_(config.hyperram_id0, config.hyperram_id1, config.hyperram_cr0, config.hyperram_cr1),
+      ram_reset_latency_clk_(HyperRamRegisters::latency_of(config.hyperram_cr0)),
+      flash_(config.hyperflash_size, config.flash) {
   if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
       !(config_.hyper_max_mhz > 0) || !(soc_mhz > 0))
     throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
@@ -35,22 +42,73 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
 }
 
 void Udma::ensure_memories() {
-  // Allocated on first use: most programs never touch L3. The flash grows on demand (flash_at):
+  // Allocated on first use: most programs never touch L3. The flash grows on demand (HyperFlash::at):
   // filling 64 MB with 0xFF costs a noticeable part of a PULP-Dronet run, which uses a few KB of it.
   if (hyperram_.empty()) hyperram_.assign(config_.hyperram_size, 0);
 }
 
-uint8_t* Udma::flash_at(uint64_t off, uint64_t size) {
-  if (off + size > config_.hyperflash_size) return nullptr;
-  if (hyperflash_.size() < off + size) hyperflash_.resize(off + size, 0xFF);  // erased flash reads 0xFF
-  return hyperflash_.data() + off;
+void Udma::load_uart_input(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw NoInputError(fmt::format("cannot open UART input {}", path));
+  set_uart_input(std::vector<uint8_t>((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>()),
+                 path);
+}
+
+void Udma::set_uart_input(std::vector<uint8_t> bytes, std::string name) {
+  uart_in_ = std::move(bytes);
+  uart_in_name_ = std::move(name);
+  uart_in_given_ = true;
+  uart_in_next_ = 0;
+}
+
+const std::vector<std::pair<uint32_t, const char*>>& Udma::register_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (unsigned p = 0; p < kPeriphs; ++p)
+      for (const char* ch : {"RX", "TX"})
+        for (const char* r : {"SADDR", "SIZE", "CFG", "INTCFG"}) n.push_back(fmt::format("{}_{}_{}", kPeriphNames[p], ch, r));
+    return n;
+  }();
+  static const std::vector<std::pair<uint32_t, const char*>> table = [] {
+    std::vector<std::pair<uint32_t, const char*>> t;
+    for (unsigned i = 0; i < names.size(); ++i)
+      t.emplace_back((i / 8) * kPeriphSize + (i % 8) * 4, names[i].c_str());
+    t.emplace_back(kClockGate, "CG");
+    t.emplace_back(kEventIn, "EVENT_IN");
+    return t;
+  }();
+  return table;
+}
+
+std::string Udma::stalled_transfers() const {
+  std::string out;
+  for (unsigned p = 0; p < kPeriphs; ++p)
+    for (unsigned c = 0; c < 2; ++c) {
+      const auto& a = periph_[p].ch[c].active;
+      if (!a || a->end_ps != UINT64_MAX) continue;
+      std::string why;
+      if (p == kUart && !uart_in_given_)
+        why = "waits for UART input, and there is none (give it with --uart-in FILE)";
+      else if (p == kUart)
+        why = fmt::format("waits for {} bytes of UART input; {} has {} left of its {}", a->size, uart_in_name_,
+                          uart_in_.size() - uart_in_next_, uart_in_.size());
+      else if (p == kCpi)
+        why = "waits for the camera interface to be enabled (CFG_GLOB bit 31)";
+      else
+        why = fmt::format("waits for {} bytes its TX command stream has not asked to read ({} so far)", a->size,
+                          rx_avail_[p]);
+      if (!out.empty()) out += "; ";
+      out += fmt::format("uDMA {} {} channel (SADDR 0x{:08x}, SIZE {}) {}", kPeriphNames[p], c ? "TX" : "RX",
+                         a->saddr, a->size, why);
+    }
+  return out;
 }
 
 void Udma::load_flash(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw NoInputError(fmt::format("cannot open flash image {}", path));
   std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  uint8_t* dst = flash_at(0, bytes.size());
+  uint8_t* dst = flash_.at(0, bytes.size());
   if (dst == nullptr)
     throw BadInputError(fmt::format("flash image {} has {} bytes; the HyperFlash holds {}", path, bytes.size(),
                                          config_.hyperflash_size));
@@ -64,7 +122,7 @@ bool Udma::load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, ui
   if (ext + memsz <= config_.hyperram_size)
     dst = hyperram().data() + ext;
   else if (ext >= kFlashBase)
-    dst = flash_at(ext - kFlashBase, memsz);
+    dst = flash_.at(ext - kFlashBase, memsz);
   if (dst == nullptr) return false;
   std::memcpy(dst, data, filesz);
   std::memset(dst + filesz, 0, memsz - filesz);
@@ -162,7 +220,7 @@ uint8_t* Udma::ext_memory(unsigned p, unsigned rx_tx, const Transfer& t) {
     ensure_memories();
     if (t.ext >= kFlashBase) {
       uint64_t off = t.ext - kFlashBase;
-      uint8_t* f = flash_at(off, t.size);
+      uint8_t* f = flash_.at(off, t.size);
       if (f == nullptr)
         fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperFlash", config_.hyperflash_size >> 20));
       return f;
@@ -184,7 +242,10 @@ void Udma::enqueue(unsigned p, unsigned rx_tx, uint64_t now) {
   t.saddr = c.saddr;
   t.size = c.size;
   t.cfg = c.cfg;
-  if (p == kHyper) t.ext = ph.regs[0];
+  if (p == kHyper) {
+    t.ext = ph.regs[0];
+    t.reg = (ph.regs[t.ext >= kFlashBase ? kMemCfg7 : kMemCfg3] & kCrt) != 0;
+  }
   if (p == kMemcpy) t.ext = rx_tx ? ph.regs[0] : ph.regs[1];
   t.start_ps = now;
   if (!(clock_gate_ & (1u << p))) fault(p, rx_tx, t, now, "peripheral clock-gated (set its bit in 0x1A102780)");
@@ -192,7 +253,13 @@ void Udma::enqueue(unsigned p, unsigned rx_tx, uint64_t now) {
   if (t.size >= (1u << 20)) fault(p, rx_tx, t, now, "size beyond the 1 MB limit of the SIZE register");
   if (t.saddr < l2_base_ || uint64_t{t.saddr - l2_base_} + t.size > l2_.size())
     fault(p, rx_tx, t, now, "SADDR range is not in L2");
-  if (p == kHyper || p == kMemcpy) ext_memory(p, rx_tx, t);  // checks the far end now, not at the end
+  if (p == kHyper && t.reg && t.ext >= kFlashBase)
+    fault(p, rx_tx, t, now,
+          "HyperFlash register space (MEM_CFG7 bit 3, CRT1 = 1) is not modelled: the SDK keeps CRT1 = 0 and reaches "
+          "the flash's status and configuration registers through command cycles in memory space");
+  if (p == kHyper && t.reg && (t.size & 1))
+    fault(p, rx_tx, t, now, "HyperRAM register access (MEM_CFG3 bit 3) of an odd size: registers are 16-bit words");
+  if ((p == kHyper && !t.reg) || p == kMemcpy) ext_memory(p, rx_tx, t);  // checks the far end now, not at the end
   if (p == kCpi && rx_tx == 1) fault(p, rx_tx, t, now, "the CPI camera interface has no TX channel");
   if (p == kCpi && camera_.frames.empty())
     fault(p, rx_tx, t, now, "no camera frames: give them with --camera FRAME.pgm ...");
@@ -206,10 +273,19 @@ void Udma::enqueue(unsigned p, unsigned rx_tx, uint64_t now) {
   if (on_activity_) on_activity_();
 }
 
-uint64_t Udma::duration_ps(unsigned p, const Transfer& t) const {
+uint64_t Udma::duration_ps(unsigned p, unsigned rx_tx, const Transfer& t) const {
   switch (p) {
-    case kHyper:
-      return (config_.hyper_latency_clk + ceil_div(t.size, config_.hyper_bytes_per_clk)) * hyper_period_ps_;
+    case kHyper: {
+      // The flash and the HyperRAM at its reset CR0: hyper_latency_clk. The HyperRAM after a CR0
+      // write: scaled by its latency against the reset one. Register writes have no latency
+      // (S27KS0641: "zero latency" register writes).
+      uint64_t latency = config_.hyper_latency_clk;
+      if (t.ext < kFlashBase && t.reg && rx_tx == 1)
+        latency = 0;
+      else if (t.ext < kFlashBase && ram_regs_.latency_clk() != ram_reset_latency_clk_)
+        latency = ceil_div(uint64_t{config_.hyper_latency_clk} * ram_regs_.latency_clk(), ram_reset_latency_clk_);
+      return (latency + ceil_div(t.size, config_.hyper_bytes_per_clk)) * hyper_period_ps_;
+    }
     case kUart: {
       uint64_t div = (periph_[p].regs[1] >> 16) + 1;
       return uint64_t{t.size} * 10 * div * soc_period_ps_;
@@ -230,7 +306,15 @@ void Udma::schedule(unsigned p, unsigned rx_tx, uint64_t now) {
   uint64_t start = p == kUart ? now : std::max(now, ph.bus_free_ps);
   t.start_ps = start;
   if (p == kUart && rx_tx == 0) {
-    t.end_ps = UINT64_MAX;  // no input ever arrives
+    // The line's bytes come from --uart-in, sent as the transfer starts [U: the sender waits for the
+    // receiver], at the TX bit time. Not enough input left: the transfer never ends.
+    if (uart_in_given_ && uart_in_.size() - uart_in_next_ >= t.size) {
+      t.ext = static_cast<uint32_t>(uart_in_next_);
+      uart_in_next_ += t.size;
+      t.end_ps = start + duration_ps(p, rx_tx, t);
+    } else {
+      t.end_ps = UINT64_MAX;
+    }
     return;
   }
   if (serial(p) && rx_tx == 0) {
@@ -242,7 +326,7 @@ void Udma::schedule(unsigned p, unsigned rx_tx, uint64_t now) {
     t.end_ps = UINT64_MAX;  // waits for the interface to be enabled
     return;
   }
-  t.end_ps = start + duration_ps(p, t);
+  t.end_ps = start + duration_ps(p, rx_tx, t);
   if (p != kUart) ph.bus_free_ps = t.end_ps;
 }
 
@@ -284,8 +368,13 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
   Transfer t = *c.active;
   uint8_t* l2 = l2_.data() + (t.saddr - l2_base_);
   unsigned extra_event = 0;
-  if (p == kUart) {
+  if (p == kUart && rx_tx == 0) {
+    std::memcpy(l2, uart_in_.data() + t.ext, t.size);
+    l2_.note_store(t.saddr - l2_base_, t.size);
+  } else if (p == kUart) {
     if (uart_) uart_(std::string_view(reinterpret_cast<const char*>(l2), t.size));
+  } else if (p == kHyper) {
+    hyper_complete(rx_tx, t, l2);
   } else if (serial(p) && rx_tx == 1) {
     spim_eot_ = 0;
     uint64_t rx = (p == kSpim0 || p == kSpim1) ? spim_[p - kSpim0].feed(l2, t.size) : i2c_[p - kI2c0].feed(l2, t.size);
@@ -331,6 +420,45 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
   }
   if (soc_event_) soc_event_(2 * p + rx_tx, t.end_ps);
   if (extra_event != 0 && soc_event_) soc_event_(extra_event - 1, t.end_ps);
+}
+
+void Udma::hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2) {
+  const uint64_t now = t.end_ps;
+  if (t.reg) {  // HyperRAM register space: 16-bit words at word address EXT_ADDR / 2
+    uint32_t word = t.ext >> 1, words = t.size / 2;
+    if (rx_tx == 0) {
+      if (!ram_regs_.read(word))
+        fault(kHyper, rx_tx, t, now,
+              fmt::format("no HyperRAM register at word address 0x{:x} (ID0 0x0, ID1 0x1, CR0 0x800, CR1 0x801)", word));
+      for (uint32_t i = 0; i < words; ++i) {  // words past the registers read 0 [U]
+        uint16_t v = ram_regs_.read(word + i).value_or(0);
+        l2[2 * i] = static_cast<uint8_t>(v);
+        l2[2 * i + 1] = static_cast<uint8_t>(v >> 8);
+      }
+      l2_.note_store(t.saddr - l2_base_, t.size);
+    } else {
+      HyperRamRegisters next = ram_regs_;  // all words or none
+      for (uint32_t i = 0; i < words; ++i)
+        if (std::string e = next.write(word + i, static_cast<uint16_t>(l2[2 * i] | (l2[2 * i + 1] << 8))); !e.empty())
+          fault(kHyper, rx_tx, t, now, e);
+      ram_regs_ = next;
+    }
+    return;
+  }
+  if (t.ext >= kFlashBase) {
+    uint32_t off = t.ext - kFlashBase;
+    std::string e = rx_tx == 0 ? flash_.read(off, l2, t.size, now) : flash_.write(off, l2, t.size, now);
+    if (!e.empty()) fault(kHyper, rx_tx, t, now, "HyperFlash: " + e);
+    if (rx_tx == 0) l2_.note_store(t.saddr - l2_base_, t.size);
+    return;
+  }
+  uint8_t* far = ext_memory(kHyper, rx_tx, t);
+  if (rx_tx == 0) {
+    std::memmove(l2, far, t.size);
+    l2_.note_store(t.saddr - l2_base_, t.size);
+  } else {
+    std::memmove(far, l2, t.size);
+  }
 }
 
 void Udma::advance(uint64_t ps) {

@@ -51,6 +51,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dma/hyperbus_memories.hpp"
 #include "dma/udma_streams.hpp"
 #include "memory/device.hpp"
 #include "memory/ram.hpp"
@@ -68,6 +69,9 @@ struct UdmaConfig {
   double cpi_mhz = 6.0;     ///< CPI pixel clock, one 8-bit pixel per clock [U: HM01B0 PCLK not documented here]
   uint32_t hyperram_size = 8u << 20;
   uint32_t hyperflash_size = 64u << 20;
+  /// HyperRAM register reset values (S27KS0641, dma/hyperbus_memories.hpp): ID0, ID1 [U], CR0, CR1 [U].
+  uint16_t hyperram_id0 = 0x0C81, hyperram_id1 = 0x0000, hyperram_cr0 = 0x8F1F, hyperram_cr1 = 0xFF02;
+  FlashTiming flash;  ///< HyperFlash busy times, sector and line sizes (dma/hyperbus_memories.hpp)
 };
 
 class Udma final : public memory::Device {
@@ -115,13 +119,21 @@ class Udma final : public memory::Device {
     return hyperram_;
   }
   /// The whole flash (64 MB, erased bytes 0xFF): allocates all of it.
-  std::vector<uint8_t>& hyperflash() {
-    flash_at(0, config_.hyperflash_size);
-    return hyperflash_;
-  }
+  std::vector<uint8_t>& hyperflash() { return flash_.bytes(); }
+  HyperFlash& flash() { return flash_; }
+  const HyperRamRegisters& hyperram_registers() const { return ram_regs_; }
   /// Loads a file at the start of the HyperFlash; throws NoInputError if it cannot be read,
   /// BadInputError if it is larger than the flash.
   void load_flash(const std::string& path);
+  /// The bytes the UART's RX line receives, in order (--uart-in); throws NoInputError if the file
+  /// cannot be read. Without it an RX transfer never completes.
+  void load_uart_input(const std::string& path);
+  void set_uart_input(std::vector<uint8_t> bytes, std::string name);
+  /// The transfers that wait for something that will never come (a UART RX with its input
+  /// exhausted, ...), one clause each, "" if none: the deadlock report names them.
+  std::string stalled_transfers() const;
+  /// Names of the channel registers (offset from 0x1A102000, name), for diagnostics.
+  static const std::vector<std::pair<uint32_t, const char*>>& register_names();
 
   /// Load-only L3 window of the ELF loader: GAP8 has no memory-mapped L3, so a program that wants
   /// data in HyperRAM or HyperFlash at start-up (as the SDK's flasher and readfs put it there)
@@ -147,7 +159,8 @@ class Udma final : public memory::Device {
  private:
   struct Transfer {
     uint32_t saddr = 0, size = 0, cfg = 0;
-    uint32_t ext = 0;  ///< HyperBus EXT_ADDR or copy SRC/DST, captured when queued
+    uint32_t ext = 0;  ///< HyperBus EXT_ADDR or copy SRC/DST, captured when queued; UART RX: input offset
+    bool reg = false;  ///< HyperBus: register space (MEM_CFG3 / MEM_CFG7 bit 3), captured when queued
     uint64_t start_ps = 0, end_ps = UINT64_MAX;
   };
   struct Channel {
@@ -161,11 +174,11 @@ class Udma final : public memory::Device {
   };
 
   void ensure_memories();
-  /// [off, off + size) of the flash, allocating (erased) up to its end; nullptr beyond the flash.
-  uint8_t* flash_at(uint64_t off, uint64_t size);
   void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
-  uint64_t duration_ps(unsigned p, const Transfer& t) const;
+  uint64_t duration_ps(unsigned p, unsigned rx_tx, const Transfer& t) const;
+  /// The end of a HyperBus transfer: memory, HyperRAM registers or HyperFlash commands.
+  void hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2);
   void complete(unsigned p, unsigned rx_tx);
   static void account(unsigned p, const Transfer& t, uint64_t bytes, uint64_t busy_ps, Stats& s);
   uint8_t* ext_memory(unsigned p, unsigned rx_tx, const Transfer& t);
@@ -179,7 +192,14 @@ class Udma final : public memory::Device {
   uint64_t hyper_period_ps_;
   std::array<Periph, kPeriphs> periph_{};
   uint32_t clock_gate_ = 0, event_in_ = 0;
-  std::vector<uint8_t> hyperram_, hyperflash_;
+  std::vector<uint8_t> hyperram_;
+  HyperRamRegisters ram_regs_;
+  unsigned ram_reset_latency_clk_;  ///< CR0's latency at reset: hyper_latency_clk applies to it
+  HyperFlash flash_;
+  std::vector<uint8_t> uart_in_;
+  bool uart_in_given_ = false;
+  std::string uart_in_name_;
+  uint64_t uart_in_next_ = 0;  ///< input bytes already given to scheduled RX transfers
   Stats stats_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   std::function<void(unsigned, uint64_t)> soc_event_;

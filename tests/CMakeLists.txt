@@ -38,6 +38,9 @@ gap8sim_cli_test(bad_timing ELF "" ARGS --timing;nope=3 EXIT 64 STDERR "unknown 
 gap8sim_cli_test(help ELF "" ARGS --help EXIT 0)
 gap8sim_cli_test(version ELF "" ARGS --version EXIT 0)
 gap8sim_cli_test(list_timing ELF "" ARGS --list-timing EXIT 0)
+# --uart-in (dma/udma.hpp): a missing file is "cannot open" (66), before the program is loaded.
+gap8sim_cli_test(uart_in_missing ELF ${CMAKE_SOURCE_DIR}/CMakeLists.txt ARGS --uart-in;/nonexistent/uart.in
+                 EXIT 66 STDERR "cannot open UART input /nonexistent/uart.in")
 
 # ---- GAP8 programs on the simulator: stdout, exit status and diagnostics must match exactly ---------
 # The list is workloads/tests/tests.cmake, shared with the cross build, which reads the same lines.

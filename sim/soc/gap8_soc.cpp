@@ -101,7 +101,9 @@ Gap8Soc::Gap8Soc(SocConfig config)
   apb_soc_ctrl_.set_soc_event([this](unsigned id, uint64_t ps) { soc_eu_.raise(id, ps); });
   map_watched(kFllBase, kFllSize, fll_, "FLL", Fll::reg_names());
   map_unmodelled(kGpioBase, kBlockSize, "GPIO", gpio_reg_names());
-  map_watched(kUdmaBase, kUdmaSize, udma_, "uDMA", {});
+  std::vector<RegName> udma_names;
+  for (const auto& [offset, name] : dma::Udma::register_names()) udma_names.push_back({offset, name});
+  map_watched(kUdmaBase, kUdmaSize, udma_, "uDMA", udma_names);
   map_watched(kApbSocCtrlBase, kApbSocCtrlSize, apb_soc_ctrl_, "APB SoC control", ApbSocCtrl::reg_names());
   map_unmodelled(kPwmBase, kBlockSize, "PWM", pwm_reg_names());
   map_watched(kSocEuBase, kBlockSize, soc_eu_, "SoC event generator", SocEventGenerator::reg_names());
@@ -153,6 +155,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
     cluster_->stop();
   });
   if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
+  if (!config_.uart_in_path.empty()) udma_.load_uart_input(config_.uart_in_path);
   if (!config_.camera_paths.empty()) {
     dma::CameraFrames frames;
     for (const std::string& f : config_.camera_paths) frames.load(f);
@@ -270,6 +273,9 @@ void Gap8Soc::deadlock() const {
   std::string cores = fmt::format("FC: asleep at PC 0x{:08x}, {}", fc_->hart().pc,
                                   fc_eu_.waiting(0) ? fc_eu_.describe_wait(0) : "in wfi");
   for (unsigned c = 0; c < cluster_->cores(); ++c) cores += "; " + cluster_->describe(c);
+  if (std::string stalled = udma_.stalled_transfers(); !stalled.empty())
+    throw SimError(ExitCode::kDeadlock, fmt::format("deadlock: every core is asleep and no pending transfer can end "
+                                                    "({}; {})", cores, stalled));
   throw SimError(ExitCode::kDeadlock,
                  fmt::format("deadlock: every core is asleep and nothing is pending ({})", cores));
 }

@@ -58,6 +58,7 @@ struct SocConfig {
   dma::UdmaConfig udma;            ///< the micro-DMA and its HyperBus memories (dma/udma.hpp)
   std::string flash_path;          ///< loaded at the start of the HyperFlash (empty: erased flash)
   std::string uart_path;           ///< where UART TX bytes go (empty: the process's stdout)
+  std::string uart_in_path;        ///< the bytes UART RX receives (--uart-in; empty: none, RX never ends)
   /// SoC peripherals (issue 11): an access to a register gap8sim does not model is reported once
   /// (strict_periph: it stops the run, exit 70); a core polling one register unchanged for longer
   /// than poll_limit_us of simulated time while nothing is pending stops the run (exit 71).

@@ -123,6 +123,7 @@ int run(int argc, char** argv) {
       ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
       ("flash", po::value<std::string>(), "load FILE at the start of the 64 MB HyperFlash (uDMA HyperBus)")
       ("uart", po::value<std::string>(), "write the UART's TX bytes to FILE (default: stdout)")
+      ("uart-in", po::value<std::string>(), "the bytes the UART receives (RX transfers, at the SETUP baud rate)")
       // GAP8 SDK programs (issue 11: sim/soc/peripheral_report.hpp)
       ("camera", po::value<std::vector<std::string>>()->composing(),
        "a camera frame for the CPI interface: a 324x244 8-bit PGM file; repeat the option for more frames, delivered in order (the last repeats)")
@@ -203,6 +204,7 @@ int run(int argc, char** argv) {
   cfg.illegal_traps = vm.count("trap-illegal") != 0;
   if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
   if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
+  if (vm.count("uart-in")) cfg.uart_in_path = vm["uart-in"].as<std::string>();  // dma/udma.hpp
   cfg.strict_periph = vm.count("strict-periph") != 0;
   if (vm.count("camera")) cfg.camera_paths = vm["camera"].as<std::vector<std::string>>();
   if (vm.count("spim")) cfg.spim_path = vm["spim"].as<std::string>();

@@ -3,7 +3,8 @@
  *   - L2 -> HyperRAM -> L2 round trips (sizes 1..4096, odd addresses);
  *   - HyperFlash contents loaded from the file given with --flash
  *     (workloads/dma/flash.bin: byte i = (7 i + 3) ^ (i >> 8)), read at two
- *     offsets; a write to flash and its read-back;
+ *     offsets; a write to flash (the program command sequence, then the status register polled
+ *     until ready, dma/hyperbus_memories.hpp) and its read-back;
  *   - the duration of a 1024-byte HyperRAM read, polled on CFG (up to 12 cycles of poll loop): 12 + 512
  *     bus clocks, the bus clock being the FC's 50 MHz (dma/udma.hpp);
  *   - L2 -> L2 copy through the uDMA (id 7), and UART TX (id 4).
@@ -26,6 +27,37 @@ static int round_trip(uint32_t l3, unsigned size, unsigned off)
     gap8_hyper_read(l3, b + off, size);
     gap8_hyper_wait();
     return memcmp(a + off, b + off, size) != 0;
+}
+
+static uint16_t cmd[2] __attribute__((aligned(4)));
+
+static void flash_cmd(uint32_t word_addr, uint16_t value)
+{
+    cmd[0] = value;
+    gap8_hyper_write(GAP8_HYPER_FLASH_BASE | (word_addr << 1), cmd, 2);
+    gap8_hyper_wait();
+}
+
+/* HyperFlash programming as the SDK's driver does it: AA@555 55@2AA A0@555, the data (inside one
+ * 512-byte line), then the status register (70@555 and a read) until DRB (bit 7). */
+static int flash_round_trip(uint32_t off, unsigned size, unsigned l2off)
+{
+    for (unsigned i = 0; i < size; i++)
+        a[l2off + i] = (uint8_t)(i * 31u + size);
+    memset(b, 0, sizeof b);
+    flash_cmd(0x555, 0xAA);
+    flash_cmd(0x2AA, 0x55);
+    flash_cmd(0x555, 0xA0);
+    gap8_hyper_write(GAP8_HYPER_FLASH_BASE + off, a + l2off, size);
+    gap8_hyper_wait();
+    do {
+        flash_cmd(0x555, 0x70);
+        gap8_hyper_read(GAP8_HYPER_FLASH_BASE, cmd, 4);
+        gap8_hyper_wait();
+    } while (!(cmd[0] & 0x80));
+    gap8_hyper_read(GAP8_HYPER_FLASH_BASE + off, b + l2off, size);
+    gap8_hyper_wait();
+    return memcmp(a + l2off, b + l2off, size) != 0;
 }
 
 static uint8_t flash_byte(unsigned i) { return (uint8_t)(((i * 7u + 3u) ^ (i >> 8)) & 0xFFu); }
@@ -54,7 +86,7 @@ int main(void)
     gap8_hyper_wait();
     bad += b[0] != 0xFF; /* erased beyond the file */
     printf("HyperFlash from file: %s\n", bad ? "FAIL" : "ok");
-    printf("HyperFlash round trip: %s\n", round_trip(GAP8_HYPER_FLASH_BASE + 0x100000u, 512, 1) ? "FAIL" : "ok");
+    printf("HyperFlash round trip: %s\n", flash_round_trip(0x100001u, 511, 1) ? "FAIL" : "ok");
 
     /* Duration of a 1024-byte read, polled; the second run, with the code in the icache. */
     uint32_t rx = GAP8_UDMA_RX(GAP8_UDMA_ID_HYPER);

@@ -43,3 +43,4 @@ gap8_test(sdk_readfs       EXIT 0       SOURCES sdk_readfs.c sdk_isr.S
           ARGS --flash "${CMAKE_CURRENT_LIST_DIR}/sdk_readfs.img")
 gap8_test(sdk_dma_irq       EXIT 0       SOURCES sdk_dma_irq.c sdk_isr.S)
 gap8_test(sdk_printf       EXIT 0       SOURCES sdk_printf.c)
+include("${CMAKE_CURRENT_LIST_DIR}/l3_tests.cmake")
