@@ -10,13 +10,35 @@
 //
 // Peripherals:
 //   3 HyperBus: EXT_ADDR +0x20, EXT_CFG +0x24, MEM_CFG0..7 +0x28..+0x44 (stored). EXT_ADDR is read
-//     when a transfer is queued. Below 0x01000000 it addresses the 8 MB HyperRAM; from 0x01000000
-//     (the SDK's REG_MBR1) the 64 MB HyperFlash. RX reads the memory into L2, TX writes L2 to it. The
-//     flash's programming command sequence is not modelled: a TX write to flash lands as written.
-//     FACTS.md E mentions a REG_ACCESS bit 24, which would clash with MBR1; not modelled [U].
+//     when a transfer is queued. Below 0x01000000 it addresses the 8 MB HyperRAM (chip select 0);
+//     from 0x01000000 (the SDK's REG_MBR1, programmed as MEM_CFG4 MBR1 = REG_MBR1 >> 24) the 64 MB
+//     HyperFlash (chip select 1). The decode is fixed at that boundary: MBR0/MBR1 are stored, not
+//     used [U: the SDK always programs MBR1 = 1; pmsis's swapped chip-select setting for a flash
+//     opened on CS0 is not modelled]. RX reads the device into L2, TX writes L2 to it.
+//     Register space: the "REG_ACCESS" of FACTS.md E is not an address bit. udma_hyper_v1.h defines
+//     REG_ACCESS = 1 / MEM_ACCESS = 0 as values of the CRT bits, MEM_CFG3 bit 3 (CRT0, "HyperRAM
+//     memory access 0, for register access 1") and MEM_CFG7 bit 3 (CRT1, the same for the flash);
+//     REG_MBR_WIDTH 24 is the width of the address below an MBR: bit 24 is the flash base, not a
+//     register-space select (GVSoC's udma_hyper_v1 model likewise takes the CA's address-space bit
+//     from CRT0 and the chip select from EXT_ADDR >= MBR1 << 24). The bit is captured when a
+//     transfer is queued. With CRT0 = 1 a HyperRAM transfer reaches its registers by word address
+//     EXT_ADDR / 2: ID0 0x0, ID1 0x1, CR0 0x800, CR1 0x801 (dma/hyperbus_memories.hpp; sizes must be
+//     even; a read fills consecutive words, words past the registers read 0 [U]); writes store CR0/CR1
+//     (an ID register, an unknown address or a reserved latency code is a fault). CRT1 = 1 for the
+//     flash is a fault (the SDK: "When using flash, this bit should set to 0, always memory access").
+//     The flash is driven by command cycles in memory space: 2-byte TX writes of 16-bit values at
+//     word address << 1 (status read 70, program AA 55 A0 + data, sector/chip erase, VCR, reset F0;
+//     dma/hyperbus_memories.hpp). A TX write that is not part of a valid sequence, a read of the
+//     array while the flash is busy programming or erasing, a program burst crossing a 512-byte line:
+//     a fault with the transfer's parameters; the flash is not modified. --flash FILE and ELF segments
+//     at 0x81000000 still load the flash directly.
 //   4 UART: TX bytes go to a sink (stdout or a file); SETUP +0x24 ([31:16] clock divider) sets
-//     the bit time to (div + 1) SoC cycles, 10 bits per byte; STATUS +0x20 reads 0. An RX
-//     transfer never completes (there is no input).
+//     the bit time to (div + 1) SoC cycles, 10 bits per byte; STATUS +0x20 reads 0. RX transfers
+//     receive the bytes of --uart-in FILE in order (set_uart_input), SIZE bytes taking SIZE x 10 bit
+//     times from the transfer's start [U: the sender is taken to send when the receiver is armed],
+//     then SoC event 8 (2 x 4). When fewer bytes are left than SIZE (or there is no input), the
+//     transfer never completes; stalled_transfers() names it for the deadlock report. RX and TX are
+//     independent lines.
 //   1, 2 SPIM0/1: the TX channel carries the SPI command stream (dma/udma_streams.hpp); payload bytes
 //     go to the SPIM sink (--spim FILE), an EOT command with its event bit raises SoC event 22 + n;
 //     RX_DATA bits come back as zeros on the RX channel. TX time: 8 bits per byte at spim_mhz.
@@ -37,6 +59,11 @@
 //   clock being min(SoC clock / hyper_clk_div, hyper_max_mhz). Defaults: 8-bit DDR = 2 B per clock,
 //   at most 125 MHz = 250 MB/s (FACTS.md E, power/CALIBRATION.md); 12 clocks of initial latency per
 //   transfer (HyperRAM's default 6-clock latency, doubled, as the SDK configures LATENCY0/1 = 6) [U].
+//   HyperRAM after a CR0 write: the latency scales with CR0's (initial latency, doubled when fixed)
+//   against its reset value: hyper_latency_clk x latency(CR0) / latency(reset CR0), rounded up (CR0
+//   = 0x8FEF, 3 clocks fixed: 6). HyperRAM register writes have no latency (the datasheet's zero-
+//   latency register writes). Flash programming and erase keep the flash busy afterwards for
+//   UdmaConfig::flash (475 us per program burst, 930 ms per sector; the bus is free meanwhile).
 //   L2 copy: memcpy_bytes_per_cycle per SoC cycle (4: one 32-bit L2 access per cycle) [U].
 //
 // End of a transfer: SoC event 2p (RX) or 2p + 1 (TX) goes to the SoC event callback (the SoC
