@@ -12,3 +12,5 @@ gap8_test(sdk_uart_echo    EXIT 0       SOURCES sdk_uart_echo.c sdk_isr.S
 gap8_test(sdk_uart_starved EXIT 71      SOURCES sdk_uart_echo.c sdk_isr.S
           ARGS --uart-in "${CMAKE_CURRENT_LIST_DIR}/sdk_uart_starved.in"
           STDERR "deadlock: every core is asleep and no pending transfer can end \\(FC: asleep .*; uDMA UART RX channel \\(SADDR 0x1c[0-9a-f]+, SIZE 1\\) waits for 1 bytes of UART input; [^ ]*sdk_uart_starved.in has 0 left of its 12\\)")
+gap8_test(sdk_uart_poll    EXIT 71      SOURCES sdk_uart_poll.c ARGS --poll-limit-ms 2
+          STDERR "stuck polling: core FC at PC 0x1c[0-9a-f]+ reads uDMA register UART_RX_CFG \\(0x1a102208\\) = 0x00000010, unchanged for 2.0[0-9]+ ms")
