@@ -47,6 +47,7 @@ add_library(libgap8sim STATIC
   cluster/tcdm_interconnect.cpp
   cluster/tcdm_port.cpp
   dma/mchan.cpp
+  dma/hyperbus_memories.cpp
   dma/udma.cpp
   dma/udma_streams.cpp
   isa/decoder.cpp

@@ -10,13 +10,35 @@
 //
 // Peripherals:
 //   3 HyperBus: EXT_ADDR +0x20, EXT_CFG +0x24, MEM_CFG0..7 +0x28..+0x44 (stored). EXT_ADDR is read
-//     when a transfer is queued. Below 0x01000000 it addresses the 8 MB HyperRAM; from 0x01000000
-//     (the SDK's REG_MBR1) the 64 MB HyperFlash. RX reads the memory into L2, TX writes L2 to it. The
-//     flash's programming command sequence is not modelled: a TX write to flash lands as written.
-//     FACTS.md E mentions a REG_ACCESS bit 24, which would clash with MBR1; not modelled [U].
+//     when a transfer is queued. Below 0x01000000 it addresses the 8 MB HyperRAM (chip select 0);
+//     from 0x01000000 (the SDK's REG_MBR1, programmed as MEM_CFG4 MBR1 = REG_MBR1 >> 24) the 64 MB
+//     HyperFlash (chip select 1). The decode is fixed at that boundary: MBR0/MBR1 are stored, not
+//     used [U: the SDK always programs MBR1 = 1; pmsis's swapped chip-select setting for a flash
+//     opened on CS0 is not modelled]. RX reads the device into L2, TX writes L2 to it.
+//     Register space: the "REG_ACCESS" of FACTS.md E is not an address bit. udma_hyper_v1.h defines
+//     REG_ACCESS = 1 / MEM_ACCESS = 0 as values of the CRT bits, MEM_CFG3 bit 3 (CRT0, "HyperRAM
+//     memory access 0, for register access 1") and MEM_CFG7 bit 3 (CRT1, the same for the flash);
+//     REG_MBR_WIDTH 24 is the width of the address below an MBR: bit 24 is the flash base, not a
+//     register-space select (GVSoC's udma_hyper_v1 model likewise takes the CA's address-space bit
+//     from CRT0 and the chip select from EXT_ADDR >= MBR1 << 24). The bit is captured when a
+//     transfer is queued. With CRT0 = 1 a HyperRAM transfer reaches its registers by word address
+//     EXT_ADDR / 2: ID0 0x0, ID1 0x1, CR0 0x800, CR1 0x801 (dma/hyperbus_memories.hpp; sizes must be
+//     even; a read fills consecutive words, words past the registers read 0 [U]); writes store CR0/CR1
+//     (an ID register, an unknown address or a reserved latency code is a fault). CRT1 = 1 for the
+//     flash is a fault (the SDK: "When using flash, this bit should set to 0, always memory access").
+//     The flash is driven by command cycles in memory space: 2-byte TX writes of 16-bit values at
+//     word address << 1 (status read 70, program AA 55 A0 + data, sector/chip erase, VCR, reset F0;
+//     dma/hyperbus_memories.hpp). A TX write that is not part of a valid sequence, a read of the
+//     array while the flash is busy programming or erasing, a program burst crossing a 512-byte line:
+//     a fault with the transfer's parameters; the flash is not modified. --flash FILE and ELF segments
+//     at 0x81000000 still load the flash directly.
 //   4 UART: TX bytes go to a sink (stdout or a file); SETUP +0x24 ([31:16] clock divider) sets
-//     the bit time to (div + 1) SoC cycles, 10 bits per byte; STATUS +0x20 reads 0. An RX
-//     transfer never completes (there is no input).
+//     the bit time to (div + 1) SoC cycles, 10 bits per byte; STATUS +0x20 reads 0. RX transfers
+//     receive the bytes of --uart-in FILE in order (set_uart_input), SIZE bytes taking SIZE x 10 bit
+//     times from the transfer's start [U: the sender is taken to send when the receiver is armed],
+//     then SoC event 8 (2 x 4). When fewer bytes are left than SIZE (or there is no input), the
+//     transfer never completes; stalled_transfers() names it for the deadlock report. RX and TX are
+//     independent lines.
 //   1, 2 SPIM0/1: the TX channel carries the SPI command stream (dma/udma_streams.hpp); payload bytes
 //     go to the SPIM sink (--spim FILE), an EOT command with its event bit raises SoC event 22 + n;
 //     RX_DATA bits come back as zeros on the RX channel. TX time: 8 bits per byte at spim_mhz.
@@ -37,6 +59,11 @@
 //   clock being min(SoC clock / hyper_clk_div, hyper_max_mhz). Defaults: 8-bit DDR = 2 B per clock,
 //   at most 125 MHz = 250 MB/s (FACTS.md E, power/CALIBRATION.md); 12 clocks of initial latency per
 //   transfer (HyperRAM's default 6-clock latency, doubled, as the SDK configures LATENCY0/1 = 6) [U].
+//   HyperRAM after a CR0 write: the latency scales with CR0's (initial latency, doubled when fixed)
+//   against its reset value: hyper_latency_clk x latency(CR0) / latency(reset CR0), rounded up (CR0
+//   = 0x8FEF, 3 clocks fixed: 6). HyperRAM register writes have no latency (the datasheet's zero-
+//   latency register writes). Flash programming and erase keep the flash busy afterwards for
+//   UdmaConfig::flash (475 us per program burst, 930 ms per sector; the bus is free meanwhile).
 //   L2 copy: memcpy_bytes_per_cycle per SoC cycle (4: one 32-bit L2 access per cycle) [U].
 //
 // End of a transfer: SoC event 2p (RX) or 2p + 1 (TX) goes to the SoC event callback (the SoC
@@ -51,6 +78,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dma/hyperbus_memories.hpp"
 #include "dma/udma_streams.hpp"
 #include "memory/device.hpp"
 #include "memory/ram.hpp"
@@ -68,6 +96,9 @@ struct UdmaConfig {
   double cpi_mhz = 6.0;     ///< CPI pixel clock, one 8-bit pixel per clock [U: HM01B0 PCLK not documented here]
   uint32_t hyperram_size = 8u << 20;
   uint32_t hyperflash_size = 64u << 20;
+  /// HyperRAM register reset values (S27KS0641, dma/hyperbus_memories.hpp): ID0, ID1 [U], CR0, CR1 [U].
+  uint16_t hyperram_id0 = 0x0C81, hyperram_id1 = 0x0000, hyperram_cr0 = 0x8F1F, hyperram_cr1 = 0xFF02;
+  FlashTiming flash;  ///< HyperFlash busy times, sector and line sizes (dma/hyperbus_memories.hpp)
 };
 
 class Udma final : public memory::Device {
@@ -115,13 +146,21 @@ class Udma final : public memory::Device {
     return hyperram_;
   }
   /// The whole flash (64 MB, erased bytes 0xFF): allocates all of it.
-  std::vector<uint8_t>& hyperflash() {
-    flash_at(0, config_.hyperflash_size);
-    return hyperflash_;
-  }
+  std::vector<uint8_t>& hyperflash() { return flash_.bytes(); }
+  HyperFlash& flash() { return flash_; }
+  const HyperRamRegisters& hyperram_registers() const { return ram_regs_; }
   /// Loads a file at the start of the HyperFlash; throws NoInputError if it cannot be read,
   /// BadInputError if it is larger than the flash.
   void load_flash(const std::string& path);
+  /// The bytes the UART's RX line receives, in order (--uart-in); throws NoInputError if the file
+  /// cannot be read. Without it an RX transfer never completes.
+  void load_uart_input(const std::string& path);
+  void set_uart_input(std::vector<uint8_t> bytes, std::string name);
+  /// The transfers that wait for something that will never come (a UART RX with its input
+  /// exhausted, ...), one clause each, "" if none: the deadlock report names them.
+  std::string stalled_transfers() const;
+  /// Names of the channel registers (offset from 0x1A102000, name), for diagnostics.
+  static const std::vector<std::pair<uint32_t, const char*>>& register_names();
 
   /// Load-only L3 window of the ELF loader: GAP8 has no memory-mapped L3, so a program that wants
   /// data in HyperRAM or HyperFlash at start-up (as the SDK's flasher and readfs put it there)
@@ -147,7 +186,8 @@ class Udma final : public memory::Device {
  private:
   struct Transfer {
     uint32_t saddr = 0, size = 0, cfg = 0;
-    uint32_t ext = 0;  ///< HyperBus EXT_ADDR or copy SRC/DST, captured when queued
+    uint32_t ext = 0;  ///< HyperBus EXT_ADDR or copy SRC/DST, captured when queued; UART RX: input offset
+    bool reg = false;  ///< HyperBus: register space (MEM_CFG3 / MEM_CFG7 bit 3), captured when queued
     uint64_t start_ps = 0, end_ps = UINT64_MAX;
   };
   struct Channel {
@@ -161,11 +201,11 @@ class Udma final : public memory::Device {
   };
 
   void ensure_memories();
-  /// [off, off + size) of the flash, allocating (erased) up to its end; nullptr beyond the flash.
-  uint8_t* flash_at(uint64_t off, uint64_t size);
   void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
-  uint64_t duration_ps(unsigned p, const Transfer& t) const;
+  uint64_t duration_ps(unsigned p, unsigned rx_tx, const Transfer& t) const;
+  /// The end of a HyperBus transfer: memory, HyperRAM registers or HyperFlash commands.
+  void hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2);
   void complete(unsigned p, unsigned rx_tx);
   static void account(unsigned p, const Transfer& t, uint64_t bytes, uint64_t busy_ps, Stats& s);
   uint8_t* ext_memory(unsigned p, unsigned rx_tx, const Transfer& t);
@@ -179,7 +219,14 @@ class Udma final : public memory::Device {
   uint64_t hyper_period_ps_;
   std::array<Periph, kPeriphs> periph_{};
   uint32_t clock_gate_ = 0, event_in_ = 0;
-  std::vector<uint8_t> hyperram_, hyperflash_;
+  std::vector<uint8_t> hyperram_;
+  HyperRamRegisters ram_regs_;
+  unsigned ram_reset_latency_clk_;  ///< CR0's latency at reset: hyper_latency_clk applies to it
+  HyperFlash flash_;
+  std::vector<uint8_t> uart_in_;
+  bool uart_in_given_ = false;
+  std::string uart_in_name_;
+  uint64_t uart_in_next_ = 0;  ///< input bytes already given to scheduled RX transfers
   Stats stats_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   std::function<void(unsigned, uint64_t)> soc_event_;
