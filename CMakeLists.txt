@@ -85,6 +85,7 @@ add_library(libgap8sim STATIC
   sim/soc/stdout_device.cpp
   # issue 11: the SoC around the cores (GAP8 SDK programs)
   sim/soc/fc_timer.cpp
+  sim/soc/domain_clock.cpp
   sim/soc/fll.cpp
   sim/soc/peripheral_report.cpp
   sim/soc/pmu.cpp

@@ -25,11 +25,16 @@ uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double soc_mhz)
     : config_(config),
       l2_(l2),
-      l2_base_(l2_base),
-      soc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc_mhz))) {
+      l2_base_(l2_base) {
   if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
       !(config_.hyper_max_mhz > 0) || !(soc_mhz > 0))
     throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
+  set_soc_mhz(soc_mhz);
+}
+
+void Udma::set_soc_mhz(double soc_mhz) {
+  if (!(soc_mhz > 0)) throw std::invalid_argument("Udma: the SoC clock must be positive");
+  soc_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / soc_mhz));
   double bus_mhz = std::min(soc_mhz / config_.hyper_clk_div, config_.hyper_max_mhz);
   hyper_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / bus_mhz));
 }

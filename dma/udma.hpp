@@ -81,6 +81,9 @@ class Udma final : public memory::Device {
 
   /// l2 at l2_base: the only memory the uDMA reaches. soc_mhz: the SoC (uDMA) clock.
   Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double soc_mhz);
+  /// The SoC clock changed (an FLL, sim/soc/fll.hpp): transfers started from now on take their
+  /// time at the new SoC and HyperBus clocks; those already running keep their end.
+  void set_soc_mhz(double soc_mhz);
 
   const char* name() const override { return "uDMA"; }
   uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
@@ -175,8 +178,8 @@ class Udma final : public memory::Device {
   UdmaConfig config_;
   memory::Ram& l2_;
   uint32_t l2_base_;
-  uint64_t soc_period_ps_;
-  uint64_t hyper_period_ps_;
+  uint64_t soc_period_ps_ = 0;
+  uint64_t hyper_period_ps_ = 0;
   std::array<Periph, kPeriphs> periph_{};
   uint32_t clock_gate_ = 0, event_in_ = 0;
   std::vector<uint8_t> hyperram_, hyperflash_;

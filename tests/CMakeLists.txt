@@ -66,6 +66,7 @@ if(GAP8SIM_HAVE_WORKLOADS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/profile_tests.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/power.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/debug.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/soc.cmake)
   # The installed library and its CMake package work from a project outside this one.
   add_test(NAME install.consumer
     COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer

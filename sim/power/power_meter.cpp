@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <tuple>
 
+#include "sim/power/operating_point.hpp"
 #include "sim/soc/gap8_soc.hpp"
 
 namespace gap8::power {
@@ -13,9 +15,7 @@ namespace gap8::power {
 PowerMeter::PowerMeter(soc::Gap8Soc& soc, PowerModel model, uint64_t bin_ps)
     : soc_(soc),
       model_(std::move(model)),
-      bin_ps_(bin_ps),
-      fc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc.config().fc_mhz))),
-      cl_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc.config().cl_mhz))) {}
+      bin_ps_(bin_ps) {}
 
 void PowerMeter::attach() {
   start_ = last_ = end_ = Activity::read(soc_, 0);
@@ -32,7 +32,7 @@ void PowerMeter::sample(uint64_t t_ps) {
 }
 
 uint64_t PowerMeter::end_time_ps() {
-  return std::max(soc_.fc().cycle() * fc_period_ps_, soc_.cluster().now() * cl_period_ps_);
+  return std::max(soc_.fc_clock().ps(soc_.fc().cycle()), soc_.cl_clock().ps(soc_.cluster().now()));
 }
 
 void PowerMeter::finish() {
@@ -43,6 +43,26 @@ void PowerMeter::finish() {
     for (const Open& o : stack)
       warnings_.push_back(fmt::format("power: region '{}' was never ended; its energy is not counted", o.name));
   soc_.set_sampler(0, {});
+  if (!clock_changes().empty()) {
+    const PowerParams& p = model_.params();
+    double vdd = model_.op().vdd;
+    warnings_.push_back(fmt::format("power: the program changed the clocks ({}); the clocked energy follows each "
+                                    "frequency over its time, at the operating point's VDD {:.2f} V (the FLL "
+                                    "does not change the voltage)",
+                                    clock_changes(), vdd));
+    for (auto [what, clk, fmax] : {std::tuple{"FC", &soc_.fc_clock(), fmax_fc_mhz(p, vdd)},
+                                   std::tuple{"cluster", &soc_.cl_clock(), fmax_cl_mhz(p, vdd)}})
+      for (size_t i = 1; i < clk->segments().size(); ++i)  // the reset clocks are the operating point's
+        if (const soc::DomainClock::Segment& s = clk->segments()[i]; s.mhz > fmax + 1e-9)
+          warnings_.push_back(fmt::format("power: the program set the {} clock to {} MHz, above the published "
+                                          "maximum {:.1f} MHz at {} V (CALIBRATION.md section 1)",
+                                          what, s.mhz, fmax, vdd));
+  }
+}
+
+std::string PowerMeter::clock_changes() const {
+  if (!soc_.fc_clock().changed() && !soc_.cl_clock().changed()) return "";
+  return fmt::format("FC {}; cluster {}", soc_.fc_clock().describe(), soc_.cl_clock().describe());
 }
 
 PowerMeter::Window PowerMeter::window() const {
@@ -68,8 +88,8 @@ PowerMeter::Window PowerMeter::window() const {
 }
 
 uint64_t PowerMeter::core_time_ps(int core_index) {
-  if (core_index <= 0) return soc_.fc().cycle() * fc_period_ps_;
-  return soc_.cluster().core(static_cast<unsigned>(core_index - 1)).cycle() * cl_period_ps_;
+  if (core_index <= 0) return soc_.fc_clock().ps(soc_.fc().cycle());
+  return soc_.cl_clock().ps(soc_.cluster().core(static_cast<unsigned>(core_index - 1)).cycle());
 }
 
 void PowerMeter::region_begin(int core_index, const std::string& name, uint64_t macs) {

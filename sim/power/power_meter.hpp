@@ -68,6 +68,9 @@ class PowerMeter final : public profile::RegionListener {
   };
   const std::vector<Interval>& intervals() const { return intervals_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  /// When the program changed a clock (an FLL): the frequencies over time, "" otherwise. The
+  /// clocked energy is integrated over them (PowerModel); the voltage stays the operating point's.
+  std::string clock_changes() const;
 
   /// The measurement window the headline figures cover, as a scope's trigger would: "run" (the
   /// whole run), "regions" (the top-level regions of the first core that marks any: for
@@ -93,7 +96,6 @@ class PowerMeter final : public profile::RegionListener {
   soc::Gap8Soc& soc_;
   PowerModel model_;
   uint64_t bin_ps_;
-  uint64_t fc_period_ps_, cl_period_ps_;
   Activity start_, end_, last_;
   std::vector<Bin> bins_;
   struct Open {

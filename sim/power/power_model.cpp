@@ -1,5 +1,6 @@
 #include "sim/power/power_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/soc/gap8_soc.hpp"
@@ -28,12 +29,14 @@ Activity Activity::read(soc::Gap8Soc& soc, uint64_t t_ps) {
   a.hyperram_bytes = u.hyperram_bytes;
   a.hyperram_busy_ps = u.hyperram_busy_ps;
   a.hyperflash_bytes = u.hyperflash_bytes;
+  a.soc_clocks = soc.fc_clock().energy_cycles(t_ps);
 
   cluster::Cluster& cl = soc.cluster();
   uint64_t since = cl.powered_since();
   if (since != UINT64_MAX) {
-    uint64_t on_ps = since * static_cast<uint64_t>(std::llround(1e6 / soc.config().cl_mhz));
+    uint64_t on_ps = soc.cl_clock().ps(since);
     a.cl_on_ps = t_ps > on_ps ? t_ps - on_ps : 0;
+    if (t_ps > on_ps) a.cl_clocks = soc.cl_clock().energy_cycles(t_ps) - soc.cl_clock().energy_cycles(on_ps);
   }
   for (unsigned c = 0; c < cl.cores(); ++c) {
     add_core(cl.core(c).stats(), a.cl_insns, a.cl_macs, a.cl_stalls);
@@ -57,6 +60,8 @@ Activity Activity::operator-(const Activity& o) const {
   d.fc_refills = sub(fc_refills, o.fc_refills);
   d.l2_accesses = sub(l2_accesses, o.l2_accesses);
   d.udma_bytes = sub(udma_bytes, o.udma_bytes);
+  d.soc_clocks = std::max(0.0, soc_clocks - o.soc_clocks);
+  d.cl_clocks = std::max(0.0, cl_clocks - o.cl_clocks);
   d.cl_on_ps = sub(cl_on_ps, o.cl_on_ps);
   d.cl_insns = sub(cl_insns, o.cl_insns);
   d.cl_macs = sub(cl_macs, o.cl_macs);
@@ -92,19 +97,21 @@ Energy PowerModel::energy(const Activity& a) const {
   const PowerParams& p = p_;
   constexpr double kPj = 1e-12, kMw = 1e-3;
   const double t_s = static_cast<double>(a.t_ps) * 1e-12, on_s = static_cast<double>(a.cl_on_ps) * 1e-12;
+  // op_.fc_mhz / cl_mhz are the clocks at reset; the clocked energy counts the cycles the domains
+  // actually ran (a.soc_clocks, a.cl_clocks), at whatever frequency the program set.
   const double vr = op_.vdd / p.vref;
   const double dyn = p.dynamic_scale * vr * vr * kPj;  // J per reference pJ
   const double leak = std::pow(vr, p.leakage_alpha) * kMw;
   auto n = [](uint64_t v) { return static_cast<double>(v); };
   Energy e;
   e.soc_leakage = p.soc_leakage_mw * leak * t_s;
-  e.soc_background = p.soc_background_pj * dyn * t_s * op_.fc_mhz * 1e6;
+  e.soc_background = p.soc_background_pj * dyn * a.soc_clocks;
   e.fc_core = dyn * (n(a.fc_insns) * p.fc.instruction + n(a.fc_macs) * p.fc.mac + n(a.fc_stalls) * p.fc.stall +
                      n(a.fc_tcdm) * p.fc_tcdm_access_pj + n(a.fc_refills) * p.fc_icache_refill_pj);
   e.l2 = dyn * n(a.l2_accesses) * p.l2_access_pj;
   e.udma = dyn * n(a.udma_bytes) * p.udma_byte_pj;
   e.cl_leakage = p.cl_leakage_mw * leak * on_s;
-  e.cl_background = p.cl_background_pj * dyn * on_s * op_.cl_mhz * 1e6;
+  e.cl_background = p.cl_background_pj * dyn * a.cl_clocks;
   e.cl_cores = dyn * (n(a.cl_insns) * p.cl.instruction + n(a.cl_macs) * p.cl.mac + n(a.cl_stalls) * p.cl.stall);
   e.tcdm = dyn * n(a.tcdm_accesses) * p.tcdm_access_pj;
   e.cl_icache = dyn * n(a.cl_refills) * p.cl_icache_refill_pj;

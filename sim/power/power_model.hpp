@@ -2,6 +2,10 @@
 //
 // Per domain: P = on * Pleak,ref * (V/Vref)^alpha + clocked * Ebg,ref * (V/Vref)^2 * f
 //                 + sum over events of n_e * E_e,ref * (V/Vref)^2 / dt,
+// so a domain's background energy is Ebg,ref * (V/Vref)^2 per clock cycle: the model counts the
+// domain's clock cycles (the integral of f over the interval, Activity::soc_clocks / cl_clocks),
+// which stays right when the program changes a clock mid-run (an FLL, sim/soc/fll.hpp); the
+// voltage stays the operating point's.
 // with the chip's dynamic energies multiplied by one calibration factor (PowerParams::dynamic_scale,
 // fitted by tools/power/fit.py). Domains: the SoC (FC, L2, micro-DMA), the cluster (cores by activity
 // class, TCDM, icache refills, DMA; powered and clocked from its first core start), the HyperRAM
@@ -32,8 +36,10 @@ struct Activity {
   uint64_t fc_insns = 0, fc_macs = 0, fc_stalls = 0, fc_tcdm = 0, fc_refills = 0;
   uint64_t l2_accesses = 0;   ///< data accesses of the FC and the cluster cores to L2
   uint64_t udma_bytes = 0;    ///< all micro-DMA bytes (L2 side)
+  double soc_clocks = 0;      ///< SoC clock cycles since reset (integral of the SoC frequency)
   // Cluster domain
   uint64_t cl_on_ps = 0;      ///< time the cluster has been powered
+  double cl_clocks = 0;       ///< cluster clock cycles while powered (integral of its frequency)
   uint64_t cl_insns = 0, cl_macs = 0, cl_stalls = 0;
   uint64_t tcdm_accesses = 0; ///< core accesses to the 16 banks
   uint64_t cl_refills = 0;    ///< cluster icache misses (line refills from L2)
@@ -61,6 +67,7 @@ struct Energy {
   Energy& operator+=(const Energy& o);
 };
 
+/// The clocks at reset and the voltage (a program may change the clocks: Activity counts cycles).
 struct OperatingPoint {
   double fc_mhz = 50, cl_mhz = 100, vdd = 1.0;
   std::string name;  ///< the preset's name, "" for free values

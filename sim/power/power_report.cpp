@@ -102,6 +102,8 @@ std::string power_table(const PowerMeter& m, const PowerSummaryOptions& o) {
   s += fmt::format("operating point  {}FC {} MHz, cluster {} MHz, VDD {:.2f} V (fmax at this VDD: FC {:.0f}, cluster {:.0f} MHz)\n",
                    op.name.empty() ? "" : op.name + ": ", op.fc_mhz, op.cl_mhz, op.vdd, fmax_fc_mhz(p, op.vdd),
                    fmax_cl_mhz(p, op.vdd));
+  if (std::string c = m.clock_changes(); !c.empty())
+    s += fmt::format("clocks           changed by the program: {} (clocked energy integrated over them)\n", c);
   if (win.name == "run") {
     s += fmt::format("window           the whole run: {:.3f} ms, {} frame{}\n", t * 1e3, frames, frames == 1 ? "" : "s");
   } else {
@@ -180,6 +182,7 @@ Json power_json(const PowerMeter& m, const PowerSummaryOptions& o) {
   Json w = Json::array();
   for (const std::string& s : o.warnings) w.push(s);
   jop.set("warnings", w);
+  if (std::string c = m.clock_changes(); !c.empty()) jop.set("clock_changes", c);
   j.set("operating_point", jop);
   j.set("dynamic_scale", p.dynamic_scale);
   j.set("time_s", t);

@@ -67,17 +67,13 @@ Breakdown Breakdown::operator-(const Breakdown& o) const {
   return r;
 }
 
-namespace {
-uint64_t period_ps(double mhz) { return static_cast<uint64_t>(std::llround(1e6 / mhz)); }
-}  // namespace
-
 Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
     : soc_(soc), options_(options), symbols_(soc.program().symbols) {
   cores_.push_back(&soc.fc());
-  info_.push_back({soc.fc().name(), false, period_ps(soc.config().fc_mhz)});
+  info_.push_back({soc.fc().name(), false, &soc.fc_clock()});
   for (unsigned c = 0; c < soc.cluster().cores(); ++c) {
     cores_.push_back(&soc.cluster().core(c));
-    info_.push_back({soc.cluster().core(c).name(), true, period_ps(soc.config().cl_mhz)});
+    info_.push_back({soc.cluster().core(c).name(), true, &soc.cl_clock()});
   }
   stacks_.resize(cores_.size());
   tracks_.resize(cores_.size());
@@ -85,9 +81,9 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
   dma::Mchan& mchan = soc.cluster().dma();
   set_dma_counters([&mchan] { return DmaBytes{mchan.stats().bytes_to_l1, mchan.stats().bytes_to_l2}; });
   if (options_.timeline) {
-    const uint64_t cl_ps = period_ps(soc.config().cl_mhz);
-    mchan.set_transfer_observer([this, cl_ps](unsigned ch, uint64_t start, uint64_t end, uint32_t bytes, bool to_l1) {
-      dma_transfer(0, start * cl_ps, end * cl_ps,
+    const soc::DomainClock* cl = &soc.cl_clock();
+    mchan.set_transfer_observer([this, cl](unsigned ch, uint64_t start, uint64_t end, uint32_t bytes, bool to_l1) {
+      dma_transfer(0, cl->ps(start), cl->ps(end),
                    fmt::format("{} {} B ({})", to_l1 ? "L2->L1" : "L1->L2", bytes, ch == 8 ? "FC" : fmt::format("CL{}", ch)));
     });
     soc.udma().set_transfer_observer([this](unsigned p, uint64_t start, uint64_t end, uint32_t bytes, bool rx) {
@@ -104,7 +100,7 @@ Profiler::~Profiler() {
 }
 
 uint64_t Profiler::now_ps(int core_index) const {
-  return core(core_index).cycle() * info_[core_index].period_ps;
+  return info_[core_index].clock->ps(core(core_index).cycle());
 }
 
 std::vector<Breakdown> Profiler::snapshot(uint64_t t_ps) const {
@@ -113,7 +109,7 @@ std::vector<Breakdown> Profiler::snapshot(uint64_t t_ps) const {
     const sim::Core& c = *cores_[i];
     s[i] = Breakdown::of(c.stats());
     if (c.state() == sim::CoreState::kSleeping) {
-      uint64_t t = t_ps / info_[i].period_ps;
+      uint64_t t = info_[i].clock->cycles_floor(t_ps);
       if (t > c.cycle())  // sleep not yet charged, in the bucket it will be charged to
         (c.sleep_bucket() == &sim::CoreStats::dma_wait ? s[i].dma_wait : s[i].sleep) += t - c.cycle();
     }
@@ -220,15 +216,15 @@ void Profiler::leave(CoreTrack& t, uint64_t now) {
 }
 
 void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle) {
-  uint64_t p = info_[core_index].period_ps;
+  const soc::DomainClock& clk = *info_[core_index].clock;
   if (!events_.empty()) {
     TimelineEvent& last = events_.back();
-    if (last.core == core_index && last.category == "sleep" && last.end_ps == start_cycle * p) {
-      last.end_ps = end_cycle * p;
+    if (last.core == core_index && last.category == "sleep" && last.end_ps == clk.ps(start_cycle)) {
+      last.end_ps = clk.ps(end_cycle);
       return;
     }
   }
-  events_.push_back({core_index, "sleep", "sleep", start_cycle * p, end_cycle * p});
+  events_.push_back({core_index, "sleep", "sleep", clk.ps(start_cycle), clk.ps(end_cycle)});
 }
 
 void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) {
@@ -283,7 +279,7 @@ void Profiler::finish() {
     uint64_t c = total_[i].cycles();
     const uint64_t asleep = total_[i].sleep + total_[i].dma_wait;
     if (options_.timeline && asleep > t.last_sleep && t.last_cycles + 0 <= c) {
-      uint64_t end = end_ps_ / info_[i].period_ps;
+      uint64_t end = info_[i].clock->cycles_floor(end_ps_);
       sleep_event(static_cast<int>(i), end - (asleep - t.last_sleep), end);
     }
     if (options_.functions && t.started) {

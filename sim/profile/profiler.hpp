@@ -25,6 +25,7 @@
 #include "sim/core/core.hpp"
 #include "sim/observer.hpp"
 #include "sim/profile/region_device.hpp"
+#include "sim/soc/domain_clock.hpp"
 
 namespace gap8::soc {
 class Gap8Soc;
@@ -71,7 +72,7 @@ struct DmaBytes {
 struct CoreInfo {
   std::string name;     ///< "FC", "CL0".."CL7"
   bool cluster = false;
-  uint64_t period_ps = 0;
+  const soc::DomainClock* clock = nullptr;  ///< its domain's clock (cycles to ps, frequency changes included)
 };
 
 /// A region aggregated over all its executions (a layer run 3 times: calls = 3).

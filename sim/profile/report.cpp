@@ -77,6 +77,21 @@ Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResul
   Json conf = Json::object();
   conf.set("fc_mhz", cfg.fc_mhz);
   conf.set("cl_mhz", cfg.cl_mhz);
+  if (soc.fc_clock().changed() || soc.cl_clock().changed()) {
+    // The program programmed an FLL (sim/soc/fll.hpp): every frequency with its start time.
+    Json clocks = Json::object();
+    for (auto [name, clk] : {std::pair{"fc", &soc.fc_clock()}, std::pair{"cluster", &soc.cl_clock()}}) {
+      Json segs = Json::array();
+      for (const soc::DomainClock::Segment& sg : clk->segments()) {
+        Json o = Json::object();
+        o.set("from_ps", sg.ps);
+        o.set("mhz", sg.mhz);
+        segs.push(std::move(o));
+      }
+      clocks.set(name, std::move(segs));
+    }
+    conf.set("clock_changes", std::move(clocks));
+  }
   conf.set("cluster_cores", cfg.cluster.cores);
   conf.set("fc_icache", icache_json(cfg.fc_icache));
   conf.set("cluster_icache", icache_json(cfg.cluster.icache));

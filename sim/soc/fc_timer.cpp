@@ -22,13 +22,13 @@ const std::vector<RegName>& FcTimer::reg_names() {
 uint64_t FcTimer::edges(const Half& h, uint64_t ps) const {
   if (h.cfg & kRefClock)
     return static_cast<uint64_t>((static_cast<unsigned __int128>(ps) * kRefClockHz) / kPsPerS);
-  return ps / fc_period_ps_;
+  return soc_clock_->cycles_floor(ps);
 }
 
 uint64_t FcTimer::edge_ps(const Half& h, uint64_t edge) const {
   if (h.cfg & kRefClock)
     return static_cast<uint64_t>((static_cast<unsigned __int128>(edge) * kPsPerS + kRefClockHz - 1) / kRefClockHz);
-  return edge * fc_period_ps_;
+  return soc_clock_->ps(edge);
 }
 
 uint32_t FcTimer::divider(const Half& h) const { return (h.cfg & kPrescalerEn) ? ((h.cfg >> 8) & 0xFF) + 1 : 1; }
@@ -53,6 +53,11 @@ void FcTimer::reschedule(Half& h) {
   if (k == 0) k = uint64_t{1} << 32;  // equal now: the next match is after a wrap
   h.next_ps = edge_ps(h, h.base_edge + k * divider(h));
   if (on_activity_) on_activity_();
+}
+
+void FcTimer::soc_clock_changed() {
+  for (Half& h : halves_)
+    if (!(h.cfg & kRefClock)) reschedule(h);
 }
 
 uint64_t FcTimer::next_event_ps() const { return std::min(halves_[0].next_ps, halves_[1].next_ps); }

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "memory/device.hpp"
+#include "sim/soc/domain_clock.hpp"
 #include "sim/soc/peripheral_report.hpp"
 
 namespace gap8::soc {
@@ -29,10 +30,11 @@ inline constexpr uint64_t kRefClockHz = 32768;  ///< GAP8's reference clock (SDK
 
 class FcTimer final : public memory::Device {
  public:
-  /// fc_period_ps: the SoC clock the timer counts when the reference clock is not selected.
-  /// event(e, ps): FC event-unit event e (10 or 11) at time ps.
-  FcTimer(uint64_t fc_period_ps, std::function<void(unsigned e, uint64_t ps)> event)
-      : fc_period_ps_(fc_period_ps), event_(std::move(event)) {}
+  /// soc_clock: the SoC clock the timer counts when the reference clock is not selected (it may
+  /// change during the run: call soc_clock_changed()). event(e, ps): FC event-unit event e (10 or
+  /// 11) at time ps.
+  FcTimer(const DomainClock& soc_clock, std::function<void(unsigned e, uint64_t ps)> event)
+      : soc_clock_(&soc_clock), event_(std::move(event)) {}
 
   const char* name() const override { return "FC timer"; }
   uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
@@ -45,6 +47,8 @@ class FcTimer final : public memory::Device {
 
   /// The next compare match in ps, or UINT64_MAX.
   uint64_t next_event_ps() const;
+  /// The SoC clock's frequency changed: matches counted on it are rescheduled.
+  void soc_clock_changed();
   /// Handles every match at or before ps.
   void advance(uint64_t ps);
   /// Counter h (0 = LO, 1 = HI) at time ps.
@@ -67,7 +71,7 @@ class FcTimer final : public memory::Device {
   void rebase(Half& h, uint64_t ps, uint32_t value);
   void reschedule(Half& h);
 
-  uint64_t fc_period_ps_;
+  const DomainClock* soc_clock_;
   std::function<void(unsigned, uint64_t)> event_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   std::function<void()> on_activity_;

@@ -18,6 +18,10 @@ double Fll::conf1_hz(uint32_t conf1) {
   return 32768.0 * mult / static_cast<double>(1u << (div == 0 ? 0 : div - 1));
 }
 
+double Fll::selected_mhz(unsigned i, double programmed_mhz) const {
+  return std::fabs(programmed_mhz - reset_mhz_[i]) <= kSnapTolerance * reset_mhz_[i] ? reset_mhz_[i] : programmed_mhz;
+}
+
 double Fll::programmed_hz(unsigned i) const { return fll_[i].conf1 ? conf1_hz(fll_[i].conf1) : 0.0; }
 
 uint32_t Fll::read(uint32_t offset, unsigned size, const memory::Initiator& who) {
@@ -46,12 +50,24 @@ void Fll::write(uint32_t offset, uint32_t value, unsigned size, const memory::In
     case 0x4: {
       r.conf1 = value;
       double mhz = conf1_hz(value) / 1e6;
-      if (report_ != nullptr && std::fabs(mhz - sim_mhz_[i]) > 0.01 * sim_mhz_[i])
-        report_->note_once(fmt::format("fll{}-{:.2f}", i, mhz),
-                           fmt::format("FLL {} programmed to {:.2f} MHz (CONF1 0x{:08x}); the simulated {} clock "
-                                       "stays at {} MHz (--{}-mhz)",
-                                       i ? "cluster" : "SoC", mhz, value, i ? "cluster" : "FC", sim_mhz_[i],
-                                       i ? "cl" : "fc"));
+      const char* domain = i ? "cluster" : "FC";
+      if (mode_ == FllMode::kFixed) {
+        if (report_ != nullptr && std::fabs(mhz - reset_mhz_[i]) > kSnapTolerance * reset_mhz_[i])
+          report_->note_once(fmt::format("fll{}-{:.2f}", i, mhz),
+                             fmt::format("FLL {} programmed to {:.2f} MHz (CONF1 0x{:08x}); the simulated {} clock "
+                                         "stays at {} MHz (--fll fixed)",
+                                         i ? "cluster" : "SoC", mhz, value, domain, reset_mhz_[i]));
+        return;
+      }
+      if (!(value & (1u << 31)) || (value & 0xFFFF) == 0) {
+        if (report_ != nullptr)
+          report_->note_once(fmt::format("fll{}-openloop", i),
+                             fmt::format("FLL {} CONF1 0x{:08x}: open-loop mode or multiplier 0 is not modelled; "
+                                         "the {} clock is unchanged",
+                                         i ? "cluster" : "SoC", value, domain));
+        return;
+      }
+      if (set_clock_) set_clock_(i, selected_mhz(i, mhz), who);
       return;
     }
     case 0x8: r.conf2 = value; return;

@@ -15,24 +15,19 @@ void write_to_stdout(std::string_view s) {
   std::fwrite(s.data(), 1, s.size(), stdout);
   std::fflush(stdout);
 }
-/// a / b rounded up, without overflowing for a near UINT64_MAX (an unlimited run).
-uint64_t ceil_div(uint64_t a, uint64_t b) { return a / b + (a % b != 0); }
-uint64_t period_ps(double mhz) {
-  if (!(mhz > 0)) throw std::invalid_argument("clock frequencies must be positive");
-  return static_cast<uint64_t>(std::llround(1e6 / mhz));
-}
 }  // namespace
 
 Gap8Soc::Gap8Soc(SocConfig config)
     : config_(std::move(config)),
-      fc_period_ps_(period_ps(config_.fc_mhz)),
-      cl_period_ps_(period_ps(config_.cl_mhz)),
+      fc_clock_(config_.fc_mhz),
+      cl_clock_(config_.cl_mhz),
       stdout_(config_.stdout_sink ? config_.stdout_sink : StdoutDevice::Sink(write_to_stdout)),
       polls_(config_.poll_limit_us * 1'000'000,
              [this] { return next_timed_event_ps() == UINT64_MAX && cluster_->next_ready() == UINT64_MAX; }),
-      soc_eu_([this](uint64_t ps) { fc_eu_.levels_changed(ceil_div(ps, fc_period_ps_)); }),
-      fc_timer_(fc_period_ps_, [this](unsigned e, uint64_t ps) { fc_eu_.trigger(1, e, ceil_div(ps, fc_period_ps_)); }),
-      fll_(config_.fc_mhz, config_.cl_mhz),
+      soc_eu_([this](uint64_t ps) { fc_eu_.levels_changed(fc_clock_.cycles_ceil(ps)); }),
+      fc_timer_(fc_clock_, [this](unsigned e, uint64_t ps) { fc_eu_.trigger(1, e, fc_clock_.cycles_ceil(ps)); }),
+      fll_(config_.fc_mhz, config_.cl_mhz, config_.fll,
+           [this](unsigned i, double mhz, const memory::Initiator& who) { set_clock(i, mhz, now_ps(who)); }),
       pmu_([this](unsigned id, uint64_t ps) { soc_eu_.raise(id, ps); }),
       apb_soc_ctrl_([this](uint32_t status) { on_exit(status); }),
       udma_(config_.udma, l2_, kL2Base, config_.fc_mhz),
@@ -125,13 +120,13 @@ Gap8Soc::Gap8Soc(SocConfig config)
   region_dev_.attach(0, fc_.get(), &fc_view_);
 
   // Clock-domain crossings: the FC's clock in cluster cycles and back.
-  cluster_->set_external_clock([this] { return fc_ps() / cl_period_ps_; });
+  cluster_->set_external_clock([this] { return cl_clock_.cycles_floor(fc_ps()); });
   cluster_->set_on_activity([this] { fc_->request_stop(); });
   // A cluster core waking the FC (an event to the FC's unit) while the cluster runs alone: the
   // cluster yields, so the FC runs from its wake-up time instead of after the cluster's whole
   // slice (which, with the FC asleep, extends to the end of the run).
   fc_->set_wake_hook([this] { cluster_->stop(); });
-  fc_eu_.set_external_clock([this] { return ceil_div(cl_ps(), fc_period_ps_); });
+  fc_eu_.set_external_clock([this] { return fc_clock_.cycles_ceil(cl_ps()); });
 
   // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 (ELE) or
   // 9 (ILE, the DMA IRQ line) in the FC's event unit [U: the SDK's FC side polls STATUS]; its
@@ -139,7 +134,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   memory::AddressSpace& dv = cluster_->dma_view();
   dv.map_ram(kL2Base, kL2Size, l2_, 0, 1, "L2");
   dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");
-  auto cl_to_fc = [this](uint64_t cycle) { return ceil_div(cycle * cl_period_ps_, fc_period_ps_); };
+  auto cl_to_fc = [this](uint64_t cycle) { return fc_clock_.cycles_ceil(cl_clock_.ps(cycle)); };
   cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle, unsigned e) { fc_eu_.trigger(1, e, cl_to_fc(cycle)); },
                        [this] { fc_->block(&sim::CoreStats::dma_wait); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
 
@@ -179,7 +174,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
 
 uint64_t Gap8Soc::now_ps(const memory::Initiator& who) const {
   if (who.core_index >= 1 && static_cast<unsigned>(who.core_index) <= cluster_->cores())
-    return cluster_->core(static_cast<unsigned>(who.core_index - 1)).cycle() * cl_period_ps_;
+    return cl_clock_.ps(cluster_->core(static_cast<unsigned>(who.core_index - 1)).cycle());
   return fc_ps();
 }
 
@@ -259,6 +254,22 @@ void Gap8Soc::debug_break(sim::Core& core) {
   if (&core != fc_.get()) cluster_->debug_stop(resumable);
 }
 
+void Gap8Soc::set_clock(unsigned i, double mhz, uint64_t ps) {
+  if (i == 0) {
+    // A domain's cycles up to its current one keep their times (the FC may be ahead of a cluster
+    // writer by at most a sync quantum).
+    if (!fc_clock_.change(std::max(fc_->cycle(), fc_clock_.cycles_ceil(ps)), mhz)) return;
+    fc_timer_.soc_clock_changed();
+    udma_.set_soc_mhz(mhz);
+    fc_->request_stop();  // its run target was computed with the old period
+  } else {
+    uint64_t c = std::max(cluster_->now(), cl_clock_.cycles_ceil(ps));
+    for (unsigned k = 0; k < cluster_->cores(); ++k) c = std::max(c, cluster_->core(k).cycle());
+    if (!cl_clock_.change(c, mhz)) return;
+    cluster_->stop();
+  }
+}
+
 void Gap8Soc::on_exit(uint32_t status) {
   exited_ = true;
   exit_status_ = status;
@@ -277,8 +288,8 @@ void Gap8Soc::deadlock() const {
 RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
   sim::Core& fc = *fc_;
   cluster::Cluster& cl = *cluster_;
-  const uint64_t limit_ps =
-      max_fc_cycles > UINT64_MAX / fc_period_ps_ ? UINT64_MAX : max_fc_cycles * fc_period_ps_;
+  // The limit is in FC cycles: its time moves when the program changes the FC clock.
+  uint64_t limit_ps = fc_clock_.ps(max_fc_cycles);
   const uint64_t q = config_.sync_quantum_ps;
   bool limit = false;
   break_ = false;
@@ -299,6 +310,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       if (break_core_ == &fc && break_resumes_) resume_ = Resume::kFc;
       return stopped;
     }
+    limit_ps = fc_clock_.ps(max_fc_cycles);
     bool fc_active = fc.state() == sim::CoreState::kRunning;
     if (fc.state() == sim::CoreState::kHalted) {
       if (debug_halts_) {
@@ -316,7 +328,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     uint64_t t_ev = next_timed_event_ps();
     if (!fc_active && !cl_active && t_ev == UINT64_MAX) deadlock();
     uint64_t t_fc = fc_active ? fc_ps() : UINT64_MAX;
-    uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_next * cl_period_ps_) : UINT64_MAX;
+    uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_clock_.ps(cl_next)) : UINT64_MAX;
     if (sampler_) {
       for (uint64_t t = std::min({t_fc, t_cl, t_ev, limit_ps}); next_sample_ps_ <= t; next_sample_ps_ += sample_period_ps_)
         sampler_(next_sample_ps_);
@@ -334,13 +346,13 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
       target = std::min(target, t_ev);
       if (sampler_) target = std::min(target, next_sample_ps_);
-      resume_target_ = ceil_div(target, fc_period_ps_);
+      resume_target_ = fc_clock_.cycles_ceil(target);
       fc.run(resume_target_);
     } else {
       uint64_t target = fc_active ? std::min(limit_ps, std::max(t_cl, t_fc) + q) : limit_ps;
       target = std::min(target, t_ev);
       if (sampler_) target = std::min(target, next_sample_ps_);
-      resume_target_ = ceil_div(target, cl_period_ps_);
+      resume_target_ = cl_clock_.cycles_ceil(target);
       cl.run_until(resume_target_);
       if (break_ && !cl.plain_stopped()) resume_ = Resume::kCluster;
     }
@@ -348,7 +360,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
   stdout_.flush();
   // Report the domains' clocks at the end of the run, sleeping ones included.
   uint64_t end_ps = std::max(fc_ps(), cl_ps());
-  fc.sleep_until(end_ps / fc_period_ps_);
+  fc.sleep_until(fc_clock_.cycles_floor(end_ps));
   RunResult r;
   r.reason = limit ? StopReason::kCycleLimit : StopReason::kExit;
   r.exit_status = exit_status_;

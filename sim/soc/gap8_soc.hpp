@@ -7,7 +7,9 @@
 // This is the library's entry point: construct with a SocConfig, load() an ELF, run(). It throws
 // SimError subclasses for everything that is not a normal end (see sim/error.hpp).
 //
-// Two clock domains (FC and cluster) share one simulated time in picoseconds. The domain that is
+// Two clock domains (FC and cluster) share one simulated time in picoseconds; each domain's
+// cycles map to time through its DomainClock, whose frequency the program may change through the
+// FLLs (sim/soc/fll.hpp). The domain that is
 // behind runs next, for at most sync_quantum_ps beyond the other, so that one domain sees the
 // other's stores and events at most one quantum late; a domain that sleeps costs nothing and is
 // woken at the exact time of the event that wakes it. Timed SoC events (uDMA ends, FC timer
@@ -34,6 +36,7 @@
 #include "sim/elf_loader.hpp"
 #include "sim/profile/region_device.hpp"
 #include "sim/soc/apb_soc_ctrl.hpp"
+#include "sim/soc/domain_clock.hpp"
 #include "sim/soc/fc_timer.hpp"
 #include "sim/soc/fll.hpp"
 #include "sim/soc/memory_map.hpp"
@@ -50,8 +53,11 @@ struct SocConfig {
   cluster::ClusterConfig cluster;
   /// The FC's private instruction cache: 4 KB (SDK doc), miss = one L2 access [M].
   memory::ICacheConfig fc_icache{4 * 1024, 16, 4, 8, true};
-  double fc_mhz = 50.0;   ///< FC clock (PULP-Dronet's 50/100 MHz operating point)
-  double cl_mhz = 100.0;  ///< cluster clock
+  double fc_mhz = 50.0;   ///< FC (SoC) clock at reset (PULP-Dronet's 50/100 MHz operating point)
+  double cl_mhz = 100.0;  ///< cluster clock at reset
+  /// kFollow: a program that programs an FLL changes the clock from then on (sim/soc/fll.hpp);
+  /// kFixed: the clocks stay at fc_mhz / cl_mhz.
+  FllMode fll = FllMode::kFollow;
   uint64_t sync_quantum_ps = 1'000'000;  ///< 1 us: how far one domain may run ahead of the other
   bool illegal_traps = false;
   StdoutDevice::Sink stdout_sink;  ///< where program output goes; default: the process's stdout
@@ -112,6 +118,13 @@ class Gap8Soc {
   ApbSocCtrl& apb_soc_ctrl() { return apb_soc_ctrl_; }
   Fll& fll() { return fll_; }
   Pmu& pmu() { return pmu_; }
+  /// The two clock domains' clocks: cycle numbers to picoseconds, with the frequency changes the
+  /// program made (sim/soc/domain_clock.hpp).
+  const DomainClock& fc_clock() const { return fc_clock_; }
+  const DomainClock& cl_clock() const { return cl_clock_; }
+  /// Sets clock domain i (0 = FC/SoC, 1 = cluster) to mhz from time ps on (the FLLs call it; a
+  /// domain that has run past ps changes at its current cycle).
+  void set_clock(unsigned i, double mhz, uint64_t ps);
   PeripheralReport& peripheral_report() { return report_; }
 
   /// Any observer of retired instructions (the tracer, the profiler, the debugger) on all nine
@@ -143,8 +156,8 @@ class Gap8Soc {
  private:
   void on_exit(uint32_t status);
   void map_soc_side(memory::AddressSpace& view, uint32_t l2_latency, uint32_t other_latency);
-  uint64_t fc_ps() const { return fc_->cycle() * fc_period_ps_; }
-  uint64_t cl_ps() const { return cluster_->now() * cl_period_ps_; }
+  uint64_t fc_ps() const { return fc_clock_.ps(fc_->cycle()); }
+  uint64_t cl_ps() const { return cl_clock_.ps(cluster_->now()); }
   uint64_t now_ps(const memory::Initiator& who) const;
   uint32_t pc_of(const memory::Initiator& who) const;
   uint64_t next_timed_event_ps() const { return std::min(udma_.next_event_ps(), fc_timer_.next_event_ps()); }
@@ -155,8 +168,8 @@ class Gap8Soc {
   [[noreturn]] void deadlock() const;
 
   SocConfig config_;
-  uint64_t fc_period_ps_;
-  uint64_t cl_period_ps_;
+  DomainClock fc_clock_;
+  DomainClock cl_clock_;
   memory::Ram l2_{"L2", kL2Size};
   memory::Ram fc_tcdm_{"FC TCDM", kFcTcdmSize};
   memory::Ram rom_{"ROM", kRomSize};

@@ -120,6 +120,8 @@ TEST(PowerModel, EnergyFollowsTheFormulaTermByTerm) {
   Activity a;
   a.t_ps = 1'000'000'000;  // 1 ms
   a.cl_on_ps = 500'000'000;
+  a.soc_clocks = 50e6 * 1e-3;  // 1 ms at 50 MHz
+  a.cl_clocks = 100e6 * 0.5e-3;
   a.cl_insns = 1000;
   a.cl_macs = 300;
   a.cl_stalls = 200;
@@ -143,10 +145,10 @@ TEST(PowerModel, LinearSoBinsAddUpToTheTotal) {
   PowerParams p = repo_params();
   PowerModel m(p, {250, 175, 1.2, ""});
   Activity a, b, sum;
-  a.t_ps = 3000; a.cl_on_ps = 1000; a.cl_insns = 7; a.fc_insns = 5; a.dma_bytes = 64; a.hyperram_busy_ps = 10;
-  b.t_ps = 9000; b.cl_on_ps = 9000; b.cl_insns = 70; b.fc_stalls = 9; b.udma_bytes = 4; b.tcdm_accesses = 11;
+  a.t_ps = 3000; a.cl_on_ps = 1000; a.soc_clocks = 0.75; a.cl_clocks = 0.175; a.cl_insns = 7; a.fc_insns = 5; a.dma_bytes = 64; a.hyperram_busy_ps = 10;
+  b.t_ps = 9000; b.cl_on_ps = 9000; b.soc_clocks = 2.25; b.cl_clocks = 1.575; b.cl_insns = 70; b.fc_stalls = 9; b.udma_bytes = 4; b.tcdm_accesses = 11;
   sum = a;
-  sum.t_ps += b.t_ps; sum.cl_on_ps += b.cl_on_ps; sum.cl_insns += b.cl_insns; sum.fc_stalls += b.fc_stalls;
+  sum.t_ps += b.t_ps; sum.cl_on_ps += b.cl_on_ps; sum.soc_clocks += b.soc_clocks; sum.cl_clocks += b.cl_clocks; sum.cl_insns += b.cl_insns; sum.fc_stalls += b.fc_stalls;
   sum.udma_bytes += b.udma_bytes; sum.tcdm_accesses += b.tcdm_accesses;
   Energy ea = m.energy(a), eb = m.energy(b), es = m.energy(sum);
   for (unsigned d = 0; d < kDomains; ++d) EXPECT_NEAR(ea.domain[d] + eb.domain[d], es.domain[d], 1e-20);
@@ -161,6 +163,7 @@ TEST(PowerModel, VoltageScalesDynamicEnergyBySquareAndLeakageByAlpha) {
   Activity a;
   a.t_ps = 1'000'000;
   a.cl_on_ps = 1'000'000;
+  a.cl_clocks = 100;
   a.cl_insns = 1234;
   a.tcdm_accesses = 99;
   Energy lo = PowerModel(p, {50, 100, 1.0, ""}).energy(a), hi = PowerModel(p, {50, 100, 1.1, ""}).energy(a);

@@ -28,7 +28,8 @@ constexpr uint64_t kFcPs = 20000;  // 50 MHz
 struct TimerFixture {
   uint64_t now = 0;
   std::vector<std::pair<unsigned, uint64_t>> events;
-  FcTimer t{kFcPs, [this](unsigned e, uint64_t ps) { events.push_back({e, ps}); }};
+  DomainClock soc_clock{1e6 / kFcPs};
+  FcTimer t{soc_clock, [this](unsigned e, uint64_t ps) { events.push_back({e, ps}); }};
   TimerFixture() {
     t.set_clock([this](const memory::Initiator&) { return now; });
   }

@@ -55,7 +55,6 @@ void print_core_row(const sim::Core& c) {
 }
 
 void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
-  const soc::SocConfig& cfg = soc.config();
   double mips = host_s > 0 ? static_cast<double>(r.instructions) / host_s / 1e6 : 0.0;
   fmt::print("--- gap8sim summary ---\n");
   fmt::print("program          {}\n", soc.program().path);
@@ -63,8 +62,11 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
     fmt::print("exit status      {}\n", r.exit_status);
   else
     fmt::print("stopped          cycle limit reached\n");
+  // The final frequencies; a program that programmed an FLL gets the list (sim/soc/fll.hpp).
   fmt::print("simulated time   {:.3f} us (FC {} MHz: {} cycles; cluster {} MHz: {} cycles)\n",
-             r.simulated_us, cfg.fc_mhz, r.fc_cycles, cfg.cl_mhz, r.cluster_cycles);
+             r.simulated_us, soc.fc_clock().mhz(), r.fc_cycles, soc.cl_clock().mhz(), r.cluster_cycles);
+  if (soc.fc_clock().changed() || soc.cl_clock().changed())
+    fmt::print("clock changes    FC {}; cluster {}\n", soc.fc_clock().describe(), soc.cl_clock().describe());
   fmt::print("instructions     {} (FC {}, cluster {})\n", r.instructions, r.fc_instructions,
              r.cluster_instructions);
   fmt::print("{:<5} {:>12} {:>12} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "core",
@@ -120,6 +122,9 @@ int run(int argc, char** argv) {
       ("junit", po::value<std::string>(&junit_path), "write the budget results as JUnit XML")
       ("fc-mhz", po::value<double>(&fc_mhz)->default_value(50.0), "FC clock in MHz")
       ("cl-mhz", po::value<double>(&cl_mhz)->default_value(100.0), "cluster clock in MHz")
+      ("fll", po::value<std::string>()->default_value("follow"),
+       "follow: a program that programs an FLL changes the FC or cluster clock from then on (--fc-mhz/--cl-mhz "
+       "are the clocks at reset); fixed: the clocks stay at --fc-mhz/--cl-mhz")
       ("trap-illegal", "illegal instructions trap to mtvec+0x84 instead of stopping the run")
       ("flash", po::value<std::string>(), "load FILE at the start of the 64 MB HyperFlash (uDMA HyperBus)")
       ("uart", po::value<std::string>(), "write the UART's TX bytes to FILE (default: stdout)")
@@ -204,6 +209,12 @@ int run(int argc, char** argv) {
   if (vm.count("flash")) cfg.flash_path = vm["flash"].as<std::string>();
   if (vm.count("uart")) cfg.uart_path = vm["uart"].as<std::string>();
   cfg.strict_periph = vm.count("strict-periph") != 0;
+  if (const std::string& f = vm["fll"].as<std::string>(); f == "follow" || f == "fixed") {
+    cfg.fll = f == "follow" ? soc::FllMode::kFollow : soc::FllMode::kFixed;
+  } else {
+    spdlog::error("--fll expects follow or fixed, not '{}'", f);
+    return static_cast<int>(ExitCode::kUsage);
+  }
   if (vm.count("camera")) cfg.camera_paths = vm["camera"].as<std::vector<std::string>>();
   if (vm.count("spim")) cfg.spim_path = vm["spim"].as<std::string>();
   if (double ms = vm["poll-limit-ms"].as<double>(); !(ms > 0)) {
