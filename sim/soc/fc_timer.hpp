@@ -6,10 +6,20 @@
 // CFG bits: 0 enable, 1 reset (self-clearing), 2 IRQ enable, 3 input-event mask (stored), 4 mode
 // (compare-clear: the counter restarts at 0 on a match), 5 one-shot (the match disables the
 // timer), 6 prescaler enable, 7 clock source (1 = the 32,768 Hz reference clock, 0 = the SoC/FC
-// clock), [15:8] prescaler (divide by value + 1), 31 cascade (64-bit mode: not modelled, reported).
+// clock), [15:8] prescaler (divide by value + 1), 31 (CFG_LO only) 64-bit mode.
 //
 // A counter with IRQ enable set raises FC event-unit event 10 (LO) or 11 (HI) when it becomes
-// equal to its compare value (IRQ 11 is the runtime's timer interrupt). The counters are computed
+// equal to its compare value (IRQ 11 is the runtime's timer interrupt).
+//
+// 64-bit mode (CFG_LO bit 31; pulp timer_unit docs "one 64 bit timer", RTL timer_unit.sv): LO and
+// HI are one 64-bit counter {CNT_HI, CNT_LO} configured by CFG_LO (enable, clock source, prescaler,
+// compare-clear, one-shot, IRQ enable); CFG_HI is stored and not used. It matches when it equals
+// {CMP_HI, CMP_LO} (both halves reached), which raises event 10 only (the RTL drives irq_lo_o =
+// reached_lo & reached_hi & CFG_LO.IRQ and never irq_hi_o in this mode); compare-clear restarts it
+// at 0 and one-shot stops it on that match. CNT_LO / CNT_HI writes set their half of the 64-bit
+// value; RESET_LO or RESET_HI zeroes the whole counter, START_LO enables it [U: START_HI and
+// RESET_HI in 64-bit mode are not documented]. Entering or leaving the mode keeps the two halves'
+// current values. The counters are computed
 // from simulated time when read, so nothing runs per tick: next_event_ps() tells the SoC run loop
 // the time of the next match, and when every core sleeps time jumps there (a 1-second wait costs
 // no host time). Reference-clock edge k is at ceil(k * 10^12 / 32768) ps.
@@ -53,6 +63,8 @@ class FcTimer final : public memory::Device {
   void advance(uint64_t ps);
   /// Counter h (0 = LO, 1 = HI) at time ps.
   uint32_t counter(unsigned h, uint64_t ps) const;
+  /// In 64-bit mode (CFG_LO bit 31).
+  bool cascade() const;
   uint64_t matches(unsigned h) const { return halves_[h].matches; }
 
   static const std::vector<RegName>& reg_names();
@@ -70,6 +82,11 @@ class FcTimer final : public memory::Device {
   uint32_t divider(const Half& h) const;
   void rebase(Half& h, uint64_t ps, uint32_t value);
   void reschedule(Half& h);
+  // 64-bit mode: the counter is base64_ at LO's source edge halves_[0].base_edge.
+  uint64_t value64(uint64_t ps) const;
+  void rebase64(uint64_t ps, uint64_t value);
+  void reschedule64();
+  void write64(uint32_t offset, uint32_t value, uint64_t now, bool was64);
 
   const DomainClock* soc_clock_;
   std::function<void(unsigned, uint64_t)> event_;
@@ -77,6 +94,7 @@ class FcTimer final : public memory::Device {
   std::function<void()> on_activity_;
   PeripheralReport* report_ = nullptr;
   std::array<Half, 2> halves_{};
+  uint64_t base64_ = 0;
 };
 
 }  // namespace gap8::soc

@@ -88,6 +88,43 @@ TEST(FcTimer, LoOnTheFcClockCompareClearAndOneShot) {
   EXPECT_EQ(f.t.read(0x08, 4, kFc), 100u);  // stopped at the compare value
 }
 
+TEST(FcTimer, SixtyFourBitModeCarriesIntoHiAndComparesOnBothHalves) {
+  TimerFixture f;
+  f.t.write(0x00, 0x80000000u, 4, kFc);  // 64-bit mode, disabled
+  f.t.write(0x08, 0xFFFFFFF0u, 4, kFc);  // CNT_LO
+  f.t.write(0x0C, 0, 4, kFc);            // CNT_HI
+  f.t.write(0x10, 0x10, 4, kFc);         // CMP = {1, 0x10}: 0x20 ticks on
+  f.t.write(0x14, 1, 4, kFc);
+  f.t.write(0x00, 0x80000005u, 4, kFc);  // enable | IRQ, SoC clock
+  EXPECT_TRUE(f.t.cascade());
+  f.now = 0x10 * kFcPs;
+  EXPECT_EQ(f.t.read(0x08, 4, kFc), 0u);  // LO wrapped ...
+  EXPECT_EQ(f.t.read(0x0C, 4, kFc), 1u);  // ... into HI
+  EXPECT_EQ(f.t.next_event_ps(), 0x20 * kFcPs);  // LO alone equals 0x10 at tick 0x20 of 2^32: not a match
+  f.t.advance(0x20 * kFcPs);
+  ASSERT_EQ(f.events.size(), 1u);
+  EXPECT_EQ(f.events[0].first, 10u);  // the LO line only (RTL: irq_hi_o is not driven)
+  // Compare-clear and one-shot work on the 64-bit value; HI's own settings are ignored.
+  f.t.write(0x04, 0x16, 4, kFc);  // HI: IRQ | clear, disabled
+  f.now = 0x30 * kFcPs;
+  f.t.write(0x00, 0x800000B7u, 4, kFc);  // enable | reset | IRQ | clear | one-shot, 32 kHz clock
+  f.t.write(0x14, 0, 4, kFc);             // CMP = {0, 0x10}
+  f.t.advance(UINT64_MAX - 1);
+  ASSERT_EQ(f.events.size(), 2u);
+  EXPECT_EQ(f.events[1].first, 10u);
+  EXPECT_EQ(f.events[1].second, 488'281'250u);  // reference edge 16: ceil(16 x 10^12 / 32768) ps
+  EXPECT_EQ(f.t.read(0x00, 4, kFc) & 1, 0u);  // one-shot
+  EXPECT_EQ(f.t.read(0x08, 4, kFc), 0u);       // cleared
+  // Leaving 64-bit mode keeps each half's value; the halves then count alone.
+  f.t.write(0x08, 0xFFFFFFFFu, 4, kFc);
+  f.t.write(0x0C, 7, 4, kFc);
+  f.t.write(0x00, 0x01, 4, kFc);  // 32-bit mode, enabled, SoC clock
+  EXPECT_FALSE(f.t.cascade());
+  f.now += 2 * kFcPs;
+  EXPECT_EQ(f.t.read(0x08, 4, kFc), 1u);
+  EXPECT_EQ(f.t.read(0x0C, 4, kFc), 7u);  // no carry between 32-bit counters (HI is disabled)
+}
+
 TEST(Fll, StatusAnswersTheMultiplierAndTheFrequencyFormula) {
   Fll fll(50.0, 100.0);
   PeripheralReport report;
