@@ -107,6 +107,17 @@ Gap8Soc::Gap8Soc(SocConfig config)
   // The FC's SoC-event FIFO keeps event 27 asserted while it holds ids.
   fc_eu_.set_level_events([this] { return soc_eu_.fifo_empty() ? 0u : 1u << cluster::event::kSocEvent; });
   fc_eu_.set_soc_fifo([this] { return soc_eu_.pop(); });
+  // The cluster's SoC-event FIFO (cluster event unit global +0x700) holds event 30 on every core
+  // while it is not empty; an event pushed wakes the cores waiting for it, and both domains
+  // return to the run loop (the cluster may have been asleep, the FC may have raised it).
+  cluster::EventUnit& cl_eu = cluster_->event_unit();
+  cl_eu.set_level_events([this] { return soc_eu_.cl_fifo_empty() ? 0u : 1u << kClusterSocEvent; });
+  cl_eu.set_soc_fifo([this] { return soc_eu_.cl_pop(); });
+  soc_eu_.set_cluster_event([this](uint64_t ps) {
+    cluster_->event_unit().levels_changed(std::max(cluster_->now(), cl_clock_.cycles_ceil(ps)));
+    fc_->request_stop();
+    cluster_->stop();
+  });
 
   for (memory::ICache* ic : {&fc_icache_, &cluster_->icache()}) {
     ic->add_cacheable(kL2Base, kL2Size);

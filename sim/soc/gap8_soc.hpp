@@ -47,6 +47,10 @@
 
 namespace gap8::soc {
 
+/// Cluster event-unit event of a SoC event in the cluster's FIFO (ARCHI_CL_EVT_SOC_EVT, SDK archi
+/// chips/gap/properties.h; FACTS.md D "30 / 31").
+inline constexpr unsigned kClusterSocEvent = 30;
+
 struct SocConfig {
   sim::TimingParams timing;
   MemoryLatency latency;

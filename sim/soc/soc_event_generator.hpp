@@ -12,9 +12,18 @@
 //
 // Registers: SW_EVENT +0x00 (a write raises SoC event 48 + i for each set bit i of [7:0]),
 // FC_MASK_MSB/LSB +0x04/+0x08, CL_MASK_MSB/LSB +0x0C/+0x10, PR_MASK_MSB/LSB +0x14/+0x18,
-// ERR_MASK_MSB/LSB +0x1C/+0x20, TIMER_SEL_HI/LO +0x24/+0x28. The cluster, peripheral and error
-// masks and the timer selections are stored and read back; their routing (the cluster's SoC-event
-// FIFO, events into uDMA peripherals, timer triggers) is not modelled.
+// ERR_MASK_MSB/LSB +0x1C/+0x20, TIMER_SEL_HI/LO +0x24/+0x28.
+//
+// The cluster masks route the same way into the cluster's own SoC-event FIFO (cluster event unit
+// global +0x700: 0x10200F00, a cluster core's 0x00200F00), read by cluster cores as the FC reads
+// its own: each unmasked event pushes its id, and cluster event 30 (ARCHI_CL_EVT_SOC_EVT, SDK
+// archi chips/gap/properties.h) stays asserted on every cluster core while that FIFO is not empty.
+// The cluster masks reset to all ones, every event masked (gvsoc soc_eu.cpp reset; the runtime
+// unmasks what the cluster waits for), so a program that never routes an event to the cluster
+// never fills its FIFO. [U: event 31, ARCHI_EVT_SOC_FIFO, is not raised: its meaning (overflow?)
+// is not documented; an overflow of either FIFO stops the run.] The peripheral and error masks and
+// the timer selections are stored and read back; their routing (events into uDMA peripherals,
+// timer triggers) is not modelled.
 #pragma once
 
 #include <array>
@@ -55,17 +64,22 @@ class SocEventGenerator final : public memory::Device {
   bool fifo_empty() const { return fifo_.empty(); }
   size_t fifo_size() const { return fifo_.size(); }
   bool fc_masked(unsigned id) const { return (regs_[id < 32 ? kFcLsb : kFcMsb] >> (id & 31)) & 1u; }
+  /// The cluster's FIFO, the same way; cl_event(ps): it became or stays non-empty at time ps.
+  void set_cluster_event(std::function<void(uint64_t ps)> cl_event) { cl_event_ = std::move(cl_event); }
+  uint32_t cl_pop();
+  bool cl_fifo_empty() const { return cl_fifo_.empty(); }
+  bool cl_masked(unsigned id) const { return (regs_[id < 32 ? kClLsb : kClMsb] >> (id & 31)) & 1u; }
   uint64_t raised(unsigned id) const { return id < soc_event::kCount ? counts_[id] : 0; }
 
   static const std::vector<RegName>& reg_names();
 
  private:
-  static constexpr unsigned kFcMsb = 1, kFcLsb = 2;
-  std::function<void(uint64_t)> fc_event_;
+  static constexpr unsigned kFcMsb = 1, kFcLsb = 2, kClMsb = 3, kClLsb = 4;
+  std::function<void(uint64_t)> fc_event_, cl_event_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   PeripheralReport* report_ = nullptr;
-  std::array<uint32_t, 11> regs_{};  ///< SW_EVENT .. TIMER_SEL_LO
-  std::deque<uint8_t> fifo_;
+  std::array<uint32_t, 11> regs_{0, 0, 0, 0xFFFFFFFFu, 0xFFFFFFFFu};  ///< SW_EVENT .. TIMER_SEL_LO
+  std::deque<uint8_t> fifo_, cl_fifo_;
   std::array<uint64_t, soc_event::kCount> counts_{};
 };
 

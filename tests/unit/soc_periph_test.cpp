@@ -168,6 +168,28 @@ TEST(SocEventGenerator, MasksFifoOrderAndLevel) {
   EXPECT_EQ(g.read(0x08, 4, kFc), 0xFFFFFFFEu);
 }
 
+TEST(SocEventGenerator, ClusterMasksRouteIntoTheClusterFifo) {
+  std::vector<uint64_t> fc, cl;
+  SocEventGenerator g([&](uint64_t ps) { fc.push_back(ps); });
+  g.set_cluster_event([&](uint64_t ps) { cl.push_back(ps); });
+  EXPECT_EQ(g.read(0x0C, 4, kFc), 0xFFFFFFFFu);  // reset: nothing to the cluster
+  EXPECT_EQ(g.read(0x10, 4, kFc), 0xFFFFFFFFu);
+  g.raise(6, 10);
+  EXPECT_TRUE(g.cl_fifo_empty());
+  g.write(0x10, ~(1u << 6), 4, kFc);    // CL_MASK_LSB: event 6 to the cluster
+  g.write(0x08, 1u << 6, 4, kFc);       // FC_MASK_LSB: not to the FC
+  g.write(0x0C, ~(1u << 23), 4, kFc);   // CL_MASK_MSB: event 55 too
+  g.raise(6, 20);
+  g.raise(55, 30);
+  EXPECT_EQ(cl, (std::vector<uint64_t>{20, 30}));
+  EXPECT_EQ(fc, (std::vector<uint64_t>{10, 30}));
+  EXPECT_EQ(g.cl_pop(), 0x80000006u);
+  EXPECT_EQ(g.cl_pop(), 0x80000037u);
+  EXPECT_EQ(g.cl_pop(), 0u);
+  EXPECT_EQ(g.pop(), 0x80000006u);  // the one from before the FC mask
+  EXPECT_EQ(g.pop(), 0x80000037u);
+}
+
 TEST(ApbSocCtrl, ClusterBypassRaisesEvents35And31) {
   std::vector<unsigned> ev;
   uint32_t exit_status = 0;
