@@ -304,10 +304,7 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
     l2_.note_store(t.saddr - l2_base_, t.size);
     rx_avail_[p] -= t.size;
   } else if (p == kCpi) {
-    const std::vector<uint8_t>& f =
-        camera_.frames[std::min<size_t>(static_cast<size_t>(frames_delivered_), camera_.frames.size() - 1)];
-    uint32_t n = std::min<uint32_t>(t.size, static_cast<uint32_t>(f.size()));
-    std::memcpy(l2, f.data(), n);
+    uint32_t n = camera_.deliver(periph_[p].regs.data(), l2, t.size);  // format, slice (udma_streams.hpp)
     l2_.note_store(t.saddr - l2_base_, n);
     ++frames_delivered_;
   } else {

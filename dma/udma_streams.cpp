@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <iterator>
@@ -10,22 +11,30 @@
 
 namespace gap8::dma {
 
-uint64_t SpimStream::feed(const uint8_t* p, size_t n) {
+uint64_t SpimStream::feed(const uint8_t* p, size_t n) { return parse(p, n); }
+
+uint64_t SpimStream::parse(const uint8_t* p, size_t n) {
   uint64_t rx = 0;
   size_t i = 0;
+  auto record = [&](size_t from, size_t k) {
+    if (recording_) body_.insert(body_.end(), p + from, p + from + k);
+  };
   while (i < n) {
     if (data_left_ > 0) {
       size_t k = static_cast<size_t>(std::min<uint64_t>(data_left_, n - i));
       if (data_) data_(p + i, k);
+      record(i, k);
       data_left_ -= k;
       i += k;
       continue;
     }
     if (pad_left_ > 0) {
+      record(i, 1);
       --pad_left_;
       ++i;
       continue;
     }
+    record(i, 1);
     word_ |= uint32_t{p[i++]} << (8 * word_bytes_);
     if (++word_bytes_ < 4) continue;
     uint32_t w = word_;
@@ -46,10 +55,27 @@ uint64_t SpimStream::feed(const uint8_t* p, size_t n) {
         if ((w >> 28) == 0xC) rx += bytes;
         break;
       case 0x7: rx += bytes; break;  // RX_DATA
+      case 0x8:                      // RPT: record the body
+        if (recording_ || replaying_) throw GuestFault("SPIM command stream: an RPT (0x8...) inside the body of another RPT; repeats do not nest");
+        recording_ = true;
+        repeat_ = std::max<uint32_t>(1, w & 0xFFFF);
+        body_.clear();
+        break;
       case 0x9:
         if ((w & 1) && eot_) eot_();
         break;
-      default: break;  // CFG, SOT, SEND_CMD, DUMMY, WAIT, RPT, RPT_END
+      case 0xA: {  // RPT_END: the body has run once; run it repeat_ - 1 more times
+        if (!recording_) throw GuestFault("SPIM command stream: RPT_END (0xA0000000) without a preceding RPT");
+        recording_ = false;
+        body_.resize(body_.size() - 4);  // the RPT_END word itself
+        std::vector<uint8_t> body;
+        body.swap(body_);
+        replaying_ = true;
+        for (uint32_t r = 1; r < repeat_; ++r) rx += parse(body.data(), body.size());
+        replaying_ = false;
+        break;
+      }
+      default: break;  // CFG, SOT, SEND_CMD, DUMMY, WAIT
     }
   }
   return rx;
@@ -91,6 +117,63 @@ uint64_t I2cStream::feed(const uint8_t* p, size_t n) {
     }
   }
   return reads;
+}
+
+std::vector<uint8_t> CameraFrames::cpi_output(const std::vector<uint8_t>& f, const uint32_t* regs) {
+  const uint32_t glob = regs[0], ll = regs[1], ur = regs[2], size = regs[3], filter = regs[4];
+  const bool slice = (glob >> 7) & 1;
+  const unsigned format = (glob >> 8) & 7, shift = (glob >> 11) & 0xF;
+  const uint32_t rowlen = size >> 16;
+  const uint32_t rc = (filter >> 16) & 0xFF, gc = (filter >> 8) & 0xFF, bc = filter & 0xFF;
+  std::vector<uint8_t> out;
+  out.reserve(f.size());
+  uint32_t row = 0, col = 0;
+  for (size_t i = 0; i + 1 < f.size(); i += 2) {
+    const uint32_t msb = f[i], lsb = f[i + 1];
+    bool valid = !slice || (row >= (ll >> 16) && row <= (ur >> 16) && col >= (ll & 0xFFFF) && col <= (ur & 0xFFFF));
+    if (slice) {  // the column counter counts samples and wraps at the row length
+      if (col == rowlen) {
+        col = 0;
+        ++row;
+      } else {
+        ++col;
+      }
+    }
+    if (!valid) continue;
+    uint32_t v = 0;
+    if (format == 4 || format == 5) {  // BYPASS_LITEND / BYPASS_BIGEND
+      v = format == 4 ? (msb << 8) | lsb : (lsb << 8) | msb;
+    } else if (format <= 2) {
+      uint32_t r = 0, g = 0, b = 0;
+      if (format == 0) {  // RGB565
+        r = msb & 0xF8;
+        g = ((msb & 7) << 5) | ((lsb >> 5) << 2);
+        b = (lsb & 0x1F) << 3;
+      } else if (format == 1) {  // RGB555
+        r = ((msb >> 2) & 0x1F) << 3;
+        g = ((msb & 3) << 6) | ((lsb >> 5) << 3);
+        b = (lsb & 0x1F) << 3;
+      } else {  // RGB444
+        r = (msb & 0xF) << 4;
+        g = lsb & 0xF0;
+        b = (lsb & 0xF) << 4;
+      }
+      uint32_t sum = (r * rc + g * gc + b * bc) & 0x1FFFF;  // 17 bits
+      v = (shift >= 1 && shift <= 9 ? sum >> shift : sum) & 0xFFFF;
+    }  // formats 3, 6, 7: zeros
+    out.push_back(static_cast<uint8_t>(v));
+    out.push_back(static_cast<uint8_t>(v >> 8));
+  }
+  return out;
+}
+
+uint32_t CameraFrames::deliver(const uint32_t* regs, uint8_t* out, uint32_t size) {
+  const std::vector<uint8_t>& f = frames[std::min<size_t>(static_cast<size_t>(next), frames.size() - 1)];
+  next += 1 + ((regs[0] & 1) ? (regs[0] >> 1) & 0x3F : 0);  // frame drop: the sensor's frames skipped
+  std::vector<uint8_t> o = cpi_output(f, regs);
+  uint32_t n = std::min<uint32_t>(size, static_cast<uint32_t>(o.size()));
+  std::copy(o.begin(), o.begin() + n, out);
+  return n;
 }
 
 void CameraFrames::load(const std::string& path) {

@@ -8,7 +8,15 @@
 // RX channel), 8 RPT, 9 EOT (bit 0: raise the SPIM's end-of-transfer SoC event 22 + id),
 // 10 RPT_END, 11 RX_CHECK (a word follows), 12 FULL_DUPLEX ([15:0] = bits - 1, data follows; as
 // many bits come back). A stream may be split across TX transfers (commands in one buffer, data in
-// the next): the parser keeps its state. Repeats are not unrolled [U: RPT is parsed, its body runs once].
+// the next): the parser keeps its state.
+//
+// Repeats (SPI_CMD_RPT(n) = 0x8000_0000 | n, SPI_CMD_RPT_END = 0xA000_0000, SDK udma_spim_v2.h):
+// the commands between RPT and RPT_END, with their data words, run n times [U: the command set
+// says "repeat the next transfer N times"; whether N = 0 runs the body once or not at all is not
+// documented: gap8sim runs it once, as N = 1]. The body is recorded as it arrives and replayed at
+// RPT_END, so a repeated TX_DATA sends its payload n times (to the --spim file) and a repeated
+// RX_DATA or EOT counts n times. Repeats do not nest: an RPT inside a body, or an RPT_END without
+// RPT, stops the run as a guest fault (exit 70) naming it.
 //
 // I2C (v2): one byte per command: 0x00 START, 0x20 STOP, 0x40 RD_ACK, 0x60 RD_NACK (one byte read
 // each), 0x80 WR (the next byte is written), 0xA0 WAIT (next byte: cycles), 0xC0 RPT (next byte:
@@ -30,12 +38,18 @@ class SpimStream {
   SpimStream(std::function<void(const uint8_t*, size_t)> data, std::function<void()> eot)
       : data_(std::move(data)), eot_(std::move(eot)) {}
   /// Feeds the bytes of one TX transfer; returns the number of bytes the RX channel receives.
+  /// Throws GuestFault for a malformed repeat (sim/error.hpp).
   uint64_t feed(const uint8_t* p, size_t n);
   uint64_t commands() const { return commands_; }
 
  private:
+  uint64_t parse(const uint8_t* p, size_t n);
   std::function<void(const uint8_t*, size_t)> data_;
   std::function<void()> eot_;
+  bool recording_ = false;     ///< inside RPT ... RPT_END
+  bool replaying_ = false;
+  uint32_t repeat_ = 1;        ///< the body's count
+  std::vector<uint8_t> body_;  ///< the body's bytes as they came
   uint32_t word_ = 0;
   unsigned word_bytes_ = 0;
   uint64_t data_left_ = 0;  ///< payload bytes still to come
@@ -59,13 +73,39 @@ class I2cStream {
 };
 
 /// Camera frames for the CPI: 8-bit PGM (P5) images of 324 x 244 (the HiMax HM01B0 at QVGA,
-/// SDK_RUNTIME.md 1 "Camera").
+/// SDK_RUNTIME.md 1 "Camera"), and what the CPI interface makes of them (deliver()).
+///
+/// The CPI (SDK archi udma/cpi/udma_cpi_v1.h; pulp camera_if.sv) takes the sensor's bytes two at
+/// a time, the first as MSB: one 16-bit sample per pair, stored as a little-endian 16-bit word.
+/// Its registers (the peripheral's custom registers from +0x20):
+///   CFG_GLOB +0x20: 0 frame drop enable, [6:1] frames dropped after each one delivered, 7 slice
+///     enable, [10:8] format (0 RGB565, 1 RGB555, 2 RGB444, 4 BYPASS_LITEND, 5 BYPASS_BIGEND; other
+///     values deliver zeros), [14:11] shift, 31 enable;
+///   CFG_LL +0x24 / CFG_UR +0x28: the slice window's lower-left / upper-right corners, x in
+///     [15:0], y in [31:16], in samples, inclusive;
+///   CFG_SIZE +0x2C: [31:16] row length in samples - 1 (the slice's column counter wraps there:
+///     for the 324-byte rows of the HM01B0, 161);
+///   CFG_FILTER +0x30: RGB coefficients R [23:16], G [15:8], B [7:0].
+/// BYPASS_BIGEND stores the sensor's bytes in their order (what the SDK's himax driver selects for
+/// the HM01B0's 8-bit mono frames), BYPASS_LITEND swaps each pair; the RGB formats unpack R, G, B
+/// from the pair, and the sample is (R x r + G x g + B x b) >> shift (bits [16:shift], shift <= 9).
+/// With slicing only samples at rows [LL.y, UR.y] and columns [LL.x, UR.x] are delivered. With
+/// frame drop, each delivered frame is followed by [6:1] sensor frames not delivered (they use up
+/// the next --camera frames). [U: the RX channel's data size (CFG [2:1]) is not modelled: samples
+/// are always 16-bit words; a slice smaller than the RX buffer ends the transfer at the end of the
+/// frame anyway.]
 struct CameraFrames {
   static constexpr uint32_t kWidth = 324, kHeight = 244;
   std::vector<std::vector<uint8_t>> frames;
   std::vector<std::string> paths;
+  uint64_t next = 0;  ///< the sensor's next frame (the last one repeats)
   /// Loads a PGM file; throws NoInputError / BadInputError with the reason.
   void load(const std::string& path);
+  /// The CPI's output for the sensor's next frame under the CPI registers regs[0..4] (CFG_GLOB ..
+  /// CFG_FILTER), at most size bytes into out; returns the bytes written.
+  uint32_t deliver(const uint32_t* regs, uint8_t* out, uint32_t size);
+  /// The CPI's output for one frame, whole.
+  static std::vector<uint8_t> cpi_output(const std::vector<uint8_t>& frame, const uint32_t* regs);
 };
 
 }  // namespace gap8::dma

@@ -92,7 +92,7 @@ int main(void)
 
     /* Two frames through CPI: arm RX, enable the interface, wait for event 18. */
     udma_go(9, 0, frame, sizeof frame);
-    REG(CPI_CFG_GLOB) = 1u << 31;
+    REG(CPI_CFG_GLOB) = (1u << 31) | (5u << 8); /* enable, BYPASS_BIGEND (the himax driver's format) */
     wait_event(18);
     check_frame(7941864u, 3965818u, 0x977469c1u);
     udma_go(9, 0, frame, sizeof frame);

@@ -49,3 +49,6 @@ gap8_test(sdk_fll_fixed    EXIT 0       SOURCES sdk_fll.c ARGS --fll fixed
           STDERR "FLL SoC programmed to 100.01 MHz \\(CONF1 0x84000bec\\); the simulated FC clock stays at 50 MHz \\(--fll fixed\\)")
 gap8_test(sdk_timer64      EXIT 0       SOURCES sdk_timer64.c sdk_isr.S)
 gap8_test(sdk_cl_socevt    EXIT 0       SOURCES sdk_cl_socevt.c)
+gap8_test(sdk_camera_slice EXIT 0       SOURCES sdk_camera_slice.c sdk_isr.S
+          ARGS --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_22.pgm")
+gap8_test(sdk_spim_rpt     EXIT 0       SOURCES sdk_spim_rpt.c ARGS --spim -)
