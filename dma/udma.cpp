@@ -300,7 +300,10 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
     if (rxc.active && rxc.active->end_ps == UINT64_MAX && rx_avail_[p] >= rxc.active->size)
       rxc.active->end_ps = t.end_ps;
   } else if (serial(p)) {
-    std::memset(l2, 0, t.size);  // what the bus returns: zeros
+    if (p == kI2c0 || p == kI2c1)
+      i2c_[p - kI2c0].take_rx(l2, t.size);  // the devices' bytes (udma_streams.hpp)
+    else
+      std::memset(l2, 0, t.size);  // what the bus returns: zeros
     l2_.note_store(t.saddr - l2_base_, t.size);
     rx_avail_[p] -= t.size;
   } else if (p == kCpi) {

@@ -20,12 +20,14 @@
 //   1, 2 SPIM0/1: the TX channel carries the SPI command stream (dma/udma_streams.hpp); payload bytes
 //     go to the SPIM sink (--spim FILE), an EOT command with its event bit raises SoC event 22 + n;
 //     RX_DATA bits come back as zeros on the RX channel. TX time: 8 bits per byte at spim_mhz.
-//   5, 6 I2C0/1: the TX channel carries I2C commands; writes are accepted, reads come back as zeros
-//     on the RX channel; STATUS (+0x20) reads 0 (idle). TX time: 9 bits per byte at i2c_khz.
+//   5, 6 I2C0/1: the TX channel carries I2C commands to the HiMax register file at 0x48 (the bytes
+//     it reads come back on the RX channel; other addresses read 0xFF, dma/udma_streams.hpp);
+//     STATUS (+0x20) reads 0 (idle). TX time: 9 bits per byte at i2c_khz.
 //   9 CPI camera: CFG_GLOB +0x20 (bit 31 enables the interface), CFG_LL/UR/SIZE/FILTER +0x24..+0x30
-//     stored (slicing and filters not modelled). An RX transfer armed while the interface is enabled
-//     receives the next camera frame (--camera FRAME.pgm ..., 324 x 244 bytes; SIZE bytes of it) after
-//     one frame time at cpi_mhz, then raises SoC event 18 (2 x 9).
+//     (format, slice window, filter: dma/udma_streams.hpp CameraFrames). An RX transfer armed while
+//     the interface is enabled receives the CPI's output for the next camera frame (--camera
+//     FRAME.pgm ..., 324 x 244 bytes; SIZE bytes of it) after one frame time at cpi_mhz, then
+//     raises SoC event 18 (2 x 9).
 //   7 L2 <-> L2 copy [U: gap8sim's layout]: DST_ADDR +0x20, SRC_ADDR +0x24. A TX transfer copies
 //     SIZE bytes from SADDR to DST_ADDR, an RX transfer from SRC_ADDR to SADDR.
 //
@@ -107,6 +109,7 @@ class Udma final : public memory::Device {
   const CameraFrames& camera() const { return camera_; }
   uint64_t frames_delivered() const { return frames_delivered_; }
   uint64_t i2c_writes(unsigned i) const { return i2c_[i].writes(); }
+  I2cStream& i2c(unsigned i) { return i2c_[i]; }
 
   /// The earliest pending transfer end in ps, or UINT64_MAX.
   uint64_t next_event_ps() const;

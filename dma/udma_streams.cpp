@@ -81,14 +81,45 @@ uint64_t SpimStream::parse(const uint8_t* p, size_t n) {
   return rx;
 }
 
+uint8_t HimaxRegisters::read(uint16_t reg) const {
+  if (reg == 0x0000) return 0x01;  // MODEL_ID_H
+  if (reg == 0x0001) return 0xB0;  // MODEL_ID_L
+  return regs[reg];
+}
+
+void HimaxRegisters::write(uint16_t reg, uint8_t value) {
+  if (reg > 0x0001) regs[reg] = value;  // the model id is read-only
+}
+
+void I2cStream::write_byte(uint8_t b) {
+  ++writes_;
+  if (addressing_) {
+    addressing_ = false;
+    data_bytes_ = 0;
+    device_ = (b & 0xFE) == HimaxRegisters::kAddress ? b & 0xFE : -1;
+    if (device_ < 0 && note_) note_(b & 0xFE, !(b & 1));
+    return;
+  }
+  if (device_ < 0) return;  // nobody acknowledges
+  if (data_bytes_ == 0) {
+    pointer_hi_ = b;
+  } else if (data_bytes_ == 1) {
+    pointer_ = static_cast<uint16_t>((pointer_hi_ << 8) | b);
+  } else {
+    himax_.write(pointer_++, b);
+  }
+  ++data_bytes_;
+}
+
+uint8_t I2cStream::read_byte() { return device_ < 0 ? 0xFF : himax_.read(pointer_++); }
+
 uint64_t I2cStream::feed(const uint8_t* p, size_t n) {
   uint64_t reads = 0;
   for (size_t i = 0; i < n; ++i) {
     uint8_t b = p[i];
-    if (write_next_) {
-      write_next_ = false;
-      writes_ += repeat_;
-      repeat_ = 1;
+    if (writes_left_ > 0) {
+      --writes_left_;
+      write_byte(b);
       continue;
     }
     if (repeat_next_) {
@@ -101,22 +132,34 @@ uint64_t I2cStream::feed(const uint8_t* p, size_t n) {
       continue;
     }
     switch (b & 0xF0) {
-      case 0x40: case 0x60: reads += repeat_; repeat_ = 1; break;  // RD_ACK, RD_NACK
-      case 0x80:
-        if (repeat_ > 1) {  // a repeated write: the next repeat_ bytes are data
-          operands_ = repeat_ - 1;
-          writes_ += 1;
-          repeat_ = 1;
-        }
-        write_next_ = true;
+      case 0x40: case 0x60:  // RD_ACK, RD_NACK
+        for (uint32_t r = 0; r < repeat_; ++r) rx_.push_back(read_byte());
+        reads += repeat_;
+        repeat_ = 1;
+        break;
+      case 0x80:  // WR: the next byte (repeat_ bytes when repeated) is data
+        writes_left_ = repeat_;
+        repeat_ = 1;
+        break;
+      case 0x00:  // START (a repeated START keeps the register pointer)
+        addressing_ = true;
+        repeat_ = 1;
         break;
       case 0xA0: case 0x10: operands_ = 1; break;  // WAIT, WAIT_EV
       case 0xC0: repeat_next_ = true; break;       // RPT
       case 0xE0: operands_ = 2; break;             // CFG
-      default: repeat_ = 1; break;                 // START, STOP
+      default: repeat_ = 1; break;                 // STOP
     }
   }
   return reads;
+}
+
+void I2cStream::take_rx(uint8_t* out, size_t n) {
+  for (size_t k = 0; k < n; ++k) out[k] = rx_taken_ < rx_.size() ? rx_[rx_taken_++] : 0xFF;
+  if (rx_taken_ == rx_.size()) {
+    rx_.clear();
+    rx_taken_ = 0;
+  }
 }
 
 std::vector<uint8_t> CameraFrames::cpi_output(const std::vector<uint8_t>& f, const uint32_t* regs) {

@@ -21,8 +21,16 @@
 // I2C (v2): one byte per command: 0x00 START, 0x20 STOP, 0x40 RD_ACK, 0x60 RD_NACK (one byte read
 // each), 0x80 WR (the next byte is written), 0xA0 WAIT (next byte: cycles), 0xC0 RPT (next byte:
 // the following command runs that many times), 0xE0 CFG (two bytes follow: clock divider), 0x10
-// WAIT_EV (next byte). Reads return 0 (the camera's registers read 0, which is what the runtime's
-// polling loops wait for: _himaxReset spins until register 0x0100 reads 0).
+// WAIT_EV (next byte). The bytes after a START's address byte go to (WR) or come from (RD_ACK,
+// RD_NACK) the device at that address; read bytes come back on the RX channel in order.
+//
+// The one device on the bus is the HiMax HM01B0 camera at 0x48 / 0x49 (7-bit 0x24, SDK_RUNTIME.md
+// 1 "Camera"; HimaxRegisters below): a write's first two data bytes set the 16-bit register
+// pointer, the following ones write registers; a read returns registers from the pointer; the
+// pointer advances by one per data byte [U: the HM01B0 datasheet's auto-increment is assumed].
+// Another address: no device answers. GAP8's I2C v2 reports no acknowledge (its STATUS has only
+// BUSY and arbitration lost; the NACK status is GAP9's I2C v3), so such a write is dropped and a
+// read returns 0xFF, the idle bus's pulled-up SDA; both are reported once per address.
 #pragma once
 
 #include <cstdint>
@@ -58,17 +66,45 @@ class SpimStream {
   uint64_t commands_ = 0;
 };
 
+/// The HiMax HM01B0's registers as the SDK's himax driver sees them: MODEL_ID_H 0x0000 = 0x01 and
+/// MODEL_ID_L 0x0001 = 0xB0 (read-only, the chip id 0x01B0), MODE_SELECT 0x0100 (reset 0x00 =
+/// standby, as written: _himaxReset polls it for 0), every other register as last written (0
+/// before) [U: the sensor's other reset values and the effect of its registers on the image are
+/// not modelled; the frames come from --camera].
+struct HimaxRegisters {
+  static constexpr uint8_t kAddress = 0x48;  ///< 8-bit write address (0x24 << 1)
+  std::vector<uint8_t> regs = std::vector<uint8_t>(0x10000, 0);
+  uint8_t read(uint16_t reg) const;
+  void write(uint16_t reg, uint8_t value);
+};
+
 class I2cStream {
  public:
   /// Feeds one TX transfer; returns the number of bytes read (they come back on the RX channel).
   uint64_t feed(const uint8_t* p, size_t n);
+  /// Takes the next n read bytes for the RX channel (0xFF past the ones read).
+  void take_rx(uint8_t* out, size_t n);
   uint64_t writes() const { return writes_; }
+  const HimaxRegisters& himax() const { return himax_; }
+  /// note(address, write): a transaction with no device at `address` (for the report).
+  void set_note(std::function<void(uint8_t, bool)> note) { note_ = std::move(note); }
 
  private:
-  unsigned operands_ = 0;  ///< operand bytes still to skip
-  bool write_next_ = false;
+  void write_byte(uint8_t b);
+  uint8_t read_byte();
+
+  std::function<void(uint8_t, bool)> note_;
+  HimaxRegisters himax_;
+  unsigned operands_ = 0;    ///< operand bytes still to skip
+  uint32_t writes_left_ = 0;  ///< data bytes of the current (repeated) WR still to come
   uint32_t repeat_ = 1;
   bool repeat_next_ = false;
+  bool addressing_ = false;  ///< the next written byte is an address (after START)
+  int device_ = -1;          ///< the addressed device's 8-bit address, -1: none
+  unsigned data_bytes_ = 0;  ///< data bytes written since the address
+  uint16_t pointer_ = 0, pointer_hi_ = 0;
+  std::vector<uint8_t> rx_;
+  size_t rx_taken_ = 0;
   uint64_t writes_ = 0;
 };
 

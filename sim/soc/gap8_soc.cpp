@@ -158,6 +158,13 @@ Gap8Soc::Gap8Soc(SocConfig config)
     fc_->request_stop();
     cluster_->stop();
   });
+  for (unsigned i = 0; i < 2; ++i)
+    udma_.i2c(i).set_note([this, i](uint8_t addr, bool write) {
+      report_.note_once(fmt::format("i2c{}-{:02x}", i, addr),
+                        fmt::format("I2C{}: no device at address 0x{:02x} (only the HiMax camera at 0x48 is "
+                                    "modelled): {} (GAP8's I2C v2 reports no NACK)",
+                                    i, addr, write ? "its writes are dropped" : "its reads return 0xFF"));
+    });
   if (!config_.flash_path.empty()) udma_.load_flash(config_.flash_path);
   if (!config_.camera_paths.empty()) {
     dma::CameraFrames frames;

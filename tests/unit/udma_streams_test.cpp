@@ -46,6 +46,33 @@ TEST(SpimStream, MalformedRepeatsAreGuestFaults) {
   EXPECT_THROW(t.feed(lone.data(), lone.size()), GuestFault);
 }
 
+TEST(I2cStream, HimaxRegisterFileAnswersReadsAndUnknownDevicesReadFF) {
+  I2cStream s;
+  std::vector<std::pair<uint8_t, bool>> notes;
+  s.set_note([&](uint8_t a, bool w) { notes.push_back({a, w}); });
+  // Write MODE_SELECT 0x0100 = 1 and 0x0101 = 7 (auto-increment), then read 0x0000.. (3 bytes).
+  std::vector<uint8_t> w = {0x00, 0x80, 0x48, 0x80, 0x01, 0x80, 0x00, 0xC0, 0x02, 0x80, 0x01, 0x07, 0x20};
+  EXPECT_EQ(s.feed(w.data(), w.size()), 0u);
+  EXPECT_EQ(s.himax().read(0x0100), 1u);
+  EXPECT_EQ(s.himax().read(0x0101), 7u);
+  std::vector<uint8_t> r = {0x00, 0x80, 0x48, 0x80, 0x00, 0x80, 0x00, 0x00, 0x80, 0x49, 0xC0, 0x02, 0x40, 0x60, 0x20};
+  EXPECT_EQ(s.feed(r.data(), r.size()), 3u);
+  uint8_t out[4];
+  s.take_rx(out, 4);
+  EXPECT_EQ(out[0], 0x01);  // MODEL_ID_H
+  EXPECT_EQ(out[1], 0xB0);  // MODEL_ID_L
+  EXPECT_EQ(out[2], 0x00);  // 0x0002: never written
+  EXPECT_EQ(out[3], 0xFF);  // past what was read
+  // Nobody at 0x60: the read is 0xFF, reported.
+  std::vector<uint8_t> n = {0x00, 0x80, 0x61, 0x60, 0x20};
+  EXPECT_EQ(s.feed(n.data(), n.size()), 1u);
+  s.take_rx(out, 1);
+  EXPECT_EQ(out[0], 0xFF);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0].first, 0x60);
+  EXPECT_FALSE(notes[0].second);
+}
+
 TEST(CameraFrames, SliceWindowInSamplesRowLengthAndByteOrder) {
   // A 4-sample-wide (8-byte) image of 3 rows: byte k = k.
   std::vector<uint8_t> f(24);
