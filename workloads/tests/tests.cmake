@@ -45,6 +45,7 @@ gap8_test(sdk_dma_irq       EXIT 0       SOURCES sdk_dma_irq.c sdk_isr.S)
 gap8_test(sdk_printf       EXIT 0       SOURCES sdk_printf.c)
 # The FLLs drive the clocks (sim/soc/fll.hpp); --fll fixed keeps them.
 gap8_test(sdk_fll          EXIT 0       SOURCES sdk_fll.c)
+gap8_test(sdk_fll_cluster  EXIT 0       SOURCES sdk_fll_cluster.c)
 gap8_test(sdk_fll_fixed    EXIT 0       SOURCES sdk_fll.c ARGS --fll fixed
           STDERR "FLL SoC programmed to 100.01 MHz \\(CONF1 0x84000bec\\); the simulated FC clock stays at 50 MHz \\(--fll fixed\\)")
 gap8_test(sdk_timer64      EXIT 0       SOURCES sdk_timer64.c sdk_isr.S)
