@@ -96,6 +96,10 @@ class Cluster {
 
   /// Current cluster cycle.
   uint64_t now() const { return now_; }
+  /// The cluster's time as a master outside it sees an access the cluster makes: the clock of the
+  /// core running alone if one is (a lone run goes on through its accesses past now(), which only
+  /// moves at scheduling points), else now().
+  uint64_t activity_now() const { return current_ != nullptr ? std::max(now_, current_->cycle()) : now_; }
   /// The cluster cycle at which the first core was started (the cluster powered on), or UINT64_MAX.
   uint64_t powered_since() const { return powered_since_; }
   /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.

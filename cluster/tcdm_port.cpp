@@ -33,7 +33,7 @@ uint32_t TcdmPort::access(uint32_t offset, uint32_t value, unsigned size, bool w
     ++stats_.arbitrated;
     const uint64_t lost = granted - asked_;
     stats_.conflict_cycles += lost;
-    if (lost != 0) fc_->stall((lost * cl_period_ps_ + fc_period_ps_ - 1) / fc_period_ps_, &sim::CoreStats::tcdm_conflict);
+    if (lost != 0) fc_->stall(to_fc_cycles_(lost), &sim::CoreStats::tcdm_conflict);
     return serve(offset, value, size, write);
   }
   const uint64_t c = cluster_.external_cycle_now();

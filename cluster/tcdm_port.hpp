@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "memory/device.hpp"
 #include "memory/ram.hpp"
@@ -37,11 +38,11 @@ class TcdmPort final : public memory::Device {
  public:
   TcdmPort(Cluster& cluster, memory::Ram& tcdm) : cluster_(cluster), tcdm_(tcdm) {}
 
-  /// The FC, and the two clock periods (ps) that turn cluster conflict cycles into FC cycles.
-  void set_master(sim::Core* fc, uint64_t fc_period_ps, uint64_t cl_period_ps) {
+  /// The FC, and how many FC cycles `lost` cluster cycles of conflicts cost it (the SoC's clocks,
+  /// which the FLLs may change: lost x cluster period / FC period, rounded up).
+  void set_master(sim::Core* fc, std::function<uint64_t(uint64_t lost)> to_fc_cycles) {
     fc_ = fc;
-    fc_period_ps_ = fc_period_ps;
-    cl_period_ps_ = cl_period_ps;
+    to_fc_cycles_ = std::move(to_fc_cycles);
   }
 
   const char* name() const override { return "cluster L1 (FC port)"; }
@@ -67,7 +68,7 @@ class TcdmPort final : public memory::Device {
   Cluster& cluster_;
   memory::Ram& tcdm_;
   sim::Core* fc_ = nullptr;
-  uint64_t fc_period_ps_ = 1, cl_period_ps_ = 1;
+  std::function<uint64_t(uint64_t)> to_fc_cycles_;
   bool waiting_ = false;  ///< a request is posted and the FC's instruction will replay
   uint64_t asked_ = 0;    ///< its cluster cycle
   Stats stats_;

@@ -30,13 +30,18 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
     : config_(config),
       l2_(l2),
       l2_base_(l2_base),
-      soc_period_ps_(static_cast<uint64_t>(std::llround(1e6 / soc_mhz))),
       ram_regs_(config.hyperram_id0, config.hyperram_id1, config.hyperram_cr0, config.hyperram_cr1),
       ram_reset_latency_clk_(HyperRamRegisters::latency_of(config.hyperram_cr0)),
       flash_(config.hyperflash_size, config.flash) {
   if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
       !(config_.hyper_max_mhz > 0) || !(soc_mhz > 0))
     throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
+  set_soc_mhz(soc_mhz);
+}
+
+void Udma::set_soc_mhz(double soc_mhz) {
+  if (!(soc_mhz > 0)) throw std::invalid_argument("Udma: the SoC clock must be positive");
+  soc_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / soc_mhz));
   double bus_mhz = std::min(soc_mhz / config_.hyper_clk_div, config_.hyper_max_mhz);
   hyper_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / bus_mhz));
 }
@@ -384,14 +389,14 @@ void Udma::complete(unsigned p, unsigned rx_tx) {
     if (rxc.active && rxc.active->end_ps == UINT64_MAX && rx_avail_[p] >= rxc.active->size)
       rxc.active->end_ps = t.end_ps;
   } else if (serial(p)) {
-    std::memset(l2, 0, t.size);  // what the bus returns: zeros
+    if (p == kI2c0 || p == kI2c1)
+      i2c_[p - kI2c0].take_rx(l2, t.size);  // the devices' bytes (udma_streams.hpp)
+    else
+      std::memset(l2, 0, t.size);  // what the bus returns: zeros
     l2_.note_store(t.saddr - l2_base_, t.size);
     rx_avail_[p] -= t.size;
   } else if (p == kCpi) {
-    const std::vector<uint8_t>& f =
-        camera_.frames[std::min<size_t>(static_cast<size_t>(frames_delivered_), camera_.frames.size() - 1)];
-    uint32_t n = std::min<uint32_t>(t.size, static_cast<uint32_t>(f.size()));
-    std::memcpy(l2, f.data(), n);
+    uint32_t n = camera_.deliver(periph_[p].regs.data(), l2, t.size);  // format, slice (udma_streams.hpp)
     l2_.note_store(t.saddr - l2_base_, n);
     ++frames_delivered_;
   } else {

@@ -42,12 +42,14 @@
 //   1, 2 SPIM0/1: the TX channel carries the SPI command stream (dma/udma_streams.hpp); payload bytes
 //     go to the SPIM sink (--spim FILE), an EOT command with its event bit raises SoC event 22 + n;
 //     RX_DATA bits come back as zeros on the RX channel. TX time: 8 bits per byte at spim_mhz.
-//   5, 6 I2C0/1: the TX channel carries I2C commands; writes are accepted, reads come back as zeros
-//     on the RX channel; STATUS (+0x20) reads 0 (idle). TX time: 9 bits per byte at i2c_khz.
+//   5, 6 I2C0/1: the TX channel carries I2C commands to the HiMax register file at 0x48 (the bytes
+//     it reads come back on the RX channel; other addresses read 0xFF, dma/udma_streams.hpp);
+//     STATUS (+0x20) reads 0 (idle). TX time: 9 bits per byte at i2c_khz.
 //   9 CPI camera: CFG_GLOB +0x20 (bit 31 enables the interface), CFG_LL/UR/SIZE/FILTER +0x24..+0x30
-//     stored (slicing and filters not modelled). An RX transfer armed while the interface is enabled
-//     receives the next camera frame (--camera FRAME.pgm ..., 324 x 244 bytes; SIZE bytes of it) after
-//     one frame time at cpi_mhz, then raises SoC event 18 (2 x 9).
+//     (format, slice window, filter: dma/udma_streams.hpp CameraFrames). An RX transfer armed while
+//     the interface is enabled receives the CPI's output for the next camera frame (--camera
+//     FRAME.pgm ..., 324 x 244 bytes; SIZE bytes of it) after one frame time at cpi_mhz, then
+//     raises SoC event 18 (2 x 9).
 //   7 L2 <-> L2 copy [U: gap8sim's layout]: DST_ADDR +0x20, SRC_ADDR +0x24. A TX transfer copies
 //     SIZE bytes from SADDR to DST_ADDR, an RX transfer from SRC_ADDR to SADDR.
 //
@@ -112,6 +114,9 @@ class Udma final : public memory::Device {
 
   /// l2 at l2_base: the only memory the uDMA reaches. soc_mhz: the SoC (uDMA) clock.
   Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double soc_mhz);
+  /// The SoC clock changed (an FLL, sim/soc/fll.hpp): transfers started from now on take their
+  /// time at the new SoC and HyperBus clocks; those already running keep their end.
+  void set_soc_mhz(double soc_mhz);
 
   const char* name() const override { return "uDMA"; }
   uint32_t read(uint32_t offset, unsigned size, const memory::Initiator& who) override;
@@ -135,6 +140,7 @@ class Udma final : public memory::Device {
   const CameraFrames& camera() const { return camera_; }
   uint64_t frames_delivered() const { return frames_delivered_; }
   uint64_t i2c_writes(unsigned i) const { return i2c_[i].writes(); }
+  I2cStream& i2c(unsigned i) { return i2c_[i]; }
 
   /// The earliest pending transfer end in ps, or UINT64_MAX.
   uint64_t next_event_ps() const;
@@ -215,8 +221,8 @@ class Udma final : public memory::Device {
   UdmaConfig config_;
   memory::Ram& l2_;
   uint32_t l2_base_;
-  uint64_t soc_period_ps_;
-  uint64_t hyper_period_ps_;
+  uint64_t soc_period_ps_ = 0;
+  uint64_t hyper_period_ps_ = 0;
   std::array<Periph, kPeriphs> periph_{};
   uint32_t clock_gate_ = 0, event_in_ = 0;
   std::vector<uint8_t> hyperram_;

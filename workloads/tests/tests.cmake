@@ -44,3 +44,15 @@ gap8_test(sdk_readfs       EXIT 0       SOURCES sdk_readfs.c sdk_isr.S
 gap8_test(sdk_dma_irq       EXIT 0       SOURCES sdk_dma_irq.c sdk_isr.S)
 gap8_test(sdk_printf       EXIT 0       SOURCES sdk_printf.c)
 include("${CMAKE_CURRENT_LIST_DIR}/l3_tests.cmake")
+# The FLLs drive the clocks (sim/soc/fll.hpp); --fll fixed keeps them.
+gap8_test(sdk_fll          EXIT 0       SOURCES sdk_fll.c)
+gap8_test(sdk_fll_cluster  EXIT 0       SOURCES sdk_fll_cluster.c)
+gap8_test(sdk_fll_fixed    EXIT 0       SOURCES sdk_fll.c ARGS --fll fixed
+          STDERR "FLL SoC programmed to 100.01 MHz \\(CONF1 0x84000bec\\); the simulated FC clock stays at 50 MHz \\(--fll fixed\\)")
+gap8_test(sdk_timer64      EXIT 0       SOURCES sdk_timer64.c sdk_isr.S)
+gap8_test(sdk_cl_socevt    EXIT 0       SOURCES sdk_cl_socevt.c)
+gap8_test(sdk_camera_slice EXIT 0       SOURCES sdk_camera_slice.c sdk_isr.S
+          ARGS --camera "${CMAKE_CURRENT_LIST_DIR}/../../../shared/dronet/himax/test_2_frame_22.pgm")
+gap8_test(sdk_spim_rpt     EXIT 0       SOURCES sdk_spim_rpt.c ARGS --spim -)
+gap8_test(sdk_himax_id     EXIT 0       SOURCES sdk_himax_id.c sdk_isr.S
+          STDERR "I2C1: no device at address 0x60 \\(only the HiMax camera at 0x48 is modelled\\): its writes are dropped")
