@@ -14,21 +14,10 @@
 #define UDMA_CH(p, tx) (0x1A102000u + 0x80u * (p) + ((tx) ? 0x10u : 0u))
 #define CPI_CFG_GLOB 0x1A1024A0u
 
-static volatile uint32_t status[2];
 
-void sdk_irq(uint32_t mcause)
-{
-    CHECK(mcause == (0x80000000u | FC_EVT_SOC), 50);
-    uint32_t v = REG(FC_SOC_FIFO);
-    REG(FC_EU_BUFFER_CLEAR) = 1u << FC_EVT_SOC;
-    if (v >> 31) status[(v & 0xFF) >> 5] |= 1u << (v & 31);
-}
+void sdk_irq(uint32_t mcause) { sdk_soc_event_irq(mcause); }
 
-static void wait_event(unsigned id)
-{
-    sdk_wait_flag(&status[id >> 5], 1u << (id & 31));
-    status[id >> 5] &= ~(1u << (id & 31));
-}
+static void wait_event(unsigned id) { sdk_wait_soc_event(id); }
 
 static void udma_go(unsigned p, int tx, const void *buf, uint32_t size)
 {

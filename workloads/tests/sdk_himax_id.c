@@ -12,23 +12,12 @@
 #define UDMA_CG 0x1A102780u
 #define UDMA_CH(p, tx) (0x1A102000u + 0x80u * (p) + ((tx) ? 0x10u : 0u))
 
-static volatile uint32_t status[2];
 static uint8_t cmd[32] __attribute__((aligned(4)));
 static uint8_t rx[4] __attribute__((aligned(4)));
 
-void sdk_irq(uint32_t mcause)
-{
-    CHECK(mcause == (0x80000000u | FC_EVT_SOC), 50);
-    uint32_t v = REG(FC_SOC_FIFO);
-    REG(FC_EU_BUFFER_CLEAR) = 1u << FC_EVT_SOC;
-    if (v >> 31) status[(v & 0xFF) >> 5] |= 1u << (v & 31);
-}
+void sdk_irq(uint32_t mcause) { sdk_soc_event_irq(mcause); }
 
-static void wait_event(unsigned id)
-{
-    sdk_wait_flag(&status[id >> 5], 1u << (id & 31));
-    status[id >> 5] &= ~(1u << (id & 31));
-}
+static void wait_event(unsigned id) { sdk_wait_soc_event(id); }
 
 static void go(int tx, const void *buf, uint32_t size)
 {

@@ -15,15 +15,8 @@
 #define HYPER_EXT_ADDR 0x1A1021A0u
 #define HYPER_FLASH (1u << 24)
 
-static volatile uint32_t status[2];
 
-void sdk_irq(uint32_t mcause)
-{
-    CHECK(mcause == (0x80000000u | FC_EVT_SOC), 50);
-    uint32_t v = REG(FC_SOC_FIFO);
-    REG(FC_EU_BUFFER_CLEAR) = 1u << FC_EVT_SOC;
-    if (v >> 31) status[(v & 0xFF) >> 5] |= 1u << (v & 31);
-}
+void sdk_irq(uint32_t mcause) { sdk_soc_event_irq(mcause); }
 
 static void hyper(uint32_t ch, uint32_t ext, void *l2, uint32_t size, unsigned event)
 {
@@ -31,8 +24,7 @@ static void hyper(uint32_t ch, uint32_t ext, void *l2, uint32_t size, unsigned e
     REG(ch + 0x0) = (uint32_t)(uintptr_t)l2;
     REG(ch + 0x4) = size;
     REG(ch + 0x8) = 1u << 4;
-    sdk_wait_flag(&status[0], 1u << event);
-    status[0] &= ~(1u << event);
+    sdk_wait_soc_event(event);
 }
 
 static uint8_t hdr[512] __attribute__((aligned(4)));

@@ -116,4 +116,21 @@ static inline void sdk_wait_flag(volatile uint32_t *flag, uint32_t bits)
     irq_enable();
 }
 
+/* The runtime's SoC-event interrupt (IRQ 27, FC_EVT_SOC): each valid entry popped from the FC's
+ * SoC-event FIFO sets its bit in sdk_soc_status; sdk_wait_soc_event(id) sleeps until event id came,
+ * then clears it. A test that uses them makes its sdk_irq call sdk_soc_event_irq. */
+static volatile uint32_t sdk_soc_status[2];
+static inline void sdk_soc_event_irq(uint32_t mcause)
+{
+    CHECK(mcause == (0x80000000u | FC_EVT_SOC), 50);
+    uint32_t v = REG(FC_SOC_FIFO);
+    REG(FC_EU_BUFFER_CLEAR) = 1u << FC_EVT_SOC;
+    if (v >> 31) sdk_soc_status[(v & 0xFF) >> 5] |= 1u << (v & 31);
+}
+static inline void sdk_wait_soc_event(unsigned id)
+{
+    sdk_wait_flag(&sdk_soc_status[id >> 5], 1u << (id & 31));
+    sdk_soc_status[id >> 5] &= ~(1u << (id & 31));
+}
+
 #endif /* SDK_SOC_H */
