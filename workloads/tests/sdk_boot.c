@@ -41,15 +41,18 @@ static void wait_soc_event(unsigned id)
     socevents_status[id >> 5] &= ~(1u << (id & 31));
 }
 
-/* InitOneFll / rt_freq_set: program CONF1 and wait for the lock. */
-static void fll_program(uint32_t conf1_addr, uint32_t status_addr, int with_event)
+/* InitOneFll / rt_freq_set: program CONF1 and wait for the lock (|STATUS - mult| <= 76 for the
+ * SoC's mult 1525, i.e. 5%). The SoC FLL gets 0x840005F5 (49.97 MHz); the cluster's, at the mount,
+ * 0x84000BEC (mult 3052, 100.007 MHz: the rt_freq_set(CL, 100 MHz) made while it was off). */
+static void fll_program(uint32_t conf1_addr, uint32_t status_addr, uint32_t conf1, int with_event)
 {
-    REG(conf1_addr) = 0x840005F5u;
+    const int32_t mult = (int32_t)(conf1 & 0xFFFFu), tol = mult / 20;
+    REG(conf1_addr) = conf1;
     uint32_t polls = 0;
     for (;;) {
         int32_t st = (int32_t)REG(status_addr);
         polls++;
-        if (st - 1525 <= 76 && 1525 - st <= 76) break;
+        if (st - mult <= tol && mult - st <= tol) break;
         CHECK(polls < 1000, 30);
         if (with_event) { /* unmask SoC event 56, sleep, mask it again */
             REG(SOC_EU_FC_MASK_MSB) &= ~(1u << 24);
@@ -57,7 +60,7 @@ static void fll_program(uint32_t conf1_addr, uint32_t status_addr, int with_even
             REG(SOC_EU_FC_MASK_MSB) |= 1u << 24;
         }
     }
-    CHECK(REG(status_addr) == 1525, 31);
+    CHECK(REG(status_addr) == (uint32_t)mult, 31);
 }
 
 /* rt_time_wait_us: the timer's HI counter at 32 kHz, one tick = 30.5 us, completion by IRQ 11. */
@@ -119,7 +122,7 @@ int main(void)
         REG(FLL_SOC_CONF2) = 0x81004107u;
         REG(FLL_SOC_INTEG) = 0x014C0000u;
     }
-    fll_program(FLL_SOC_CONF1, FLL_SOC_STATUS, 1);
+    fll_program(FLL_SOC_CONF1, FLL_SOC_STATUS, 0x840005F5u, 1);
     REG(FLL_SOC_CONF1) = 0x840005F5u;
     REG(FLL_SOC_CONF2) = 0x8100410Bu;
     CHECK(REG(FLL_SOC_CONF1) == 0x840005F5u && REG(FLL_SOC_CONF2) == 0x8100410Bu, 6);
@@ -160,7 +163,7 @@ int main(void)
     printf("pmu: event 37 (SCU_OK)\n");
     /* rt_freq_set(FC, 50 MHz): CONF2, CONF1, busy-poll STATUS with no event wait. */
     REG(FLL_SOC_CONF2) = 0x8100410Bu;
-    fll_program(FLL_SOC_CONF1, FLL_SOC_STATUS, 0);
+    fll_program(FLL_SOC_CONF1, FLL_SOC_STATUS, 0x840005F5u, 0);
     /* rt_time_wait_us(10000) x 3 */
     for (int i = 0; i < 3; ++i) time_wait_us(10000);
     CHECK(timer_irqs == 3, 11);
@@ -175,7 +178,7 @@ int main(void)
     REG(APB_CL_BYPASS) &= ~(1u << 13);
     REG(APB_CL_BYPASS) &= ~(1u << 10);
     wait_soc_event(35);
-    fll_program(FLL_CL_CONF1, FLL_CL_STATUS, 1);
+    fll_program(FLL_CL_CONF1, FLL_CL_STATUS, 0x84000BECu, 1);
     REG(FLL_CL_CONF2) = 0x8100410Bu;
     REG(APB_CL_BYPASS) |= 1u << 14;
     REG(0x10201400u) = 0xFFFFFFFFu; /* cluster icache */
