@@ -104,6 +104,13 @@ target_link_libraries(libgap8sim PUBLIC fmt::fmt PRIVATE PkgConfig::LIBELF $<BUI
 add_executable(gap8sim tools/gap8sim/main.cpp tools/gap8sim/power_options.cpp)
 target_link_libraries(gap8sim PRIVATE libgap8sim spdlog::spdlog Boost::program_options gap8sim_warnings)
 
+# The core's execute loop: GCC's SLP vectoriser packs the per-instruction cycle and instret adds into
+# SSE loads, a constant load and a store (6 instructions for 2 adds); without it the loop runs about
+# 4 host instructions shorter per simulated instruction (callgrind, tools/bench/host_instructions.sh).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(sim/core/core.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-slp-vectorize)
+endif()
+
 # The power model's parameters (sim/power/): found beside the gap8sim binary in the build tree, in
 # share/gap8sim when installed, and in the source tree as the last resort.
 configure_file(sim/power/gap8_power.json ${CMAKE_CURRENT_BINARY_DIR}/gap8_power.json COPYONLY)
