@@ -215,13 +215,7 @@ uint64_t Cluster::run_until(uint64_t until) {
   // The calendar and need_ from the cores' states (something outside may have changed them since).
   cal_.clear();
   need_ = 0;
-  for (unsigned c = 0; c < n; ++c) {
-    if (core_ptrs_[c]->state() != sim::CoreState::kRunning) continue;
-    if (at_access_ & (1u << c))
-      cal_.insert(c, core_ptrs_[c]->cycle(), now_);
-    else
-      need_ |= 1u << c;
-  }
+  for (unsigned c = 0; c < n; ++c) settle(c);
   // After a debug stop, the interrupted step goes on first, so that the scheduler's decisions
   // (and now_) are those of a run without the stop.
   const Resume r = resume_;
@@ -238,10 +232,10 @@ uint64_t Cluster::run_until(uint64_t until) {
   }
   if (r.kind == Resume::kGroup && !commit_group(r.members, r.losers, r.limit - 1, until)) return now_;
   while (!stop_) {
-    // 1. Every running core that is not already stopped in front of a data access runs alone up to
-    //    its next one: what it executes before that touches only its own registers. 2. Meanwhile,
-    //    the earliest access (`first`, by the cores in `tied`) and the next one after it (`second`).
-    //    A core woken by a run here joins in the next round, as it would a cycle later.
+    // 1. Every running core that is not already stopped in front of a data access (need_) runs
+    //    alone up to its next one: what it executes before that touches only its own registers.
+    //    A core woken during the round before joins here. 2. From the calendar, the earliest access
+    //    (`first`, by the cores in `tied`) and the next one after it (`second`).
     for (uint32_t r = need_; r != 0; r &= r - 1) {
       const unsigned c = static_cast<unsigned>(std::countr_zero(r));
       sim::Core& core = *core_ptrs_[c];
@@ -303,11 +297,7 @@ uint64_t Cluster::run_until(uint64_t until) {
       const uint32_t dma_posted = dma_at == now_ ? dma_.post(now_, xbar_, n) : 0;
       const uint32_t losers = dma_posted != 0 ? xbar_.arbitrate() : (xbar_.clear(), 0u);
       if (dma_at == now_) dma_.commit(now_, dma_posted, losers >> n);
-      if (losers & (1u << ext_id_)) {
-        ext_.cycle = now_ + 1;
-        continue;
-      }
-      grant_external();
+      if (!external_won(losers)) continue;
       return now_;
     }
     now_ = first;
@@ -351,21 +341,8 @@ uint64_t Cluster::run_until(uint64_t until) {
                           ? xbar_.arbitrate()
                           : (xbar_.clear(), 0u);
     if (dma_at == first) dma_.commit(now_, dma_posted, losers >> n);
-    bool granted = false;
-    if (ext_here) {
-      if (losers & (1u << ext_id_))
-        ext_.cycle = first + 1;
-      else
-        granted = true;
-    }
-    if (!commit_group(tied, losers, first, until)) {
-      if (granted) grant_external();  // (a stop in the group: the grant stands)
-      return now_;
-    }
-    if (granted) {
-      grant_external();
-      return now_;
-    }
+    const bool granted = ext_here && external_won(losers);
+    if (!commit_group(tied, losers, first, until) || granted) return now_;  // (a stop in the group: the grant stands)
   }
   return now_;
 }

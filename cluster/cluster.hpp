@@ -135,17 +135,19 @@ class Cluster {
   bool busy() const { return any_running() || dma_.busy(); }
   /// The FC's requests to the TCDM interconnect (cluster/tcdm_port.hpp): the current outside time
   /// in cluster cycles; post a request for bank `bank` at cycle `cycle` (>= now()); whether one is
-  /// waiting and its cycle; the grant, taken once (false while it is not granted).
+  /// waiting and the cycle it asks now; the grant, taken once: the cycle first asked and the cycle
+  /// granted (false while none is granted).
   uint64_t external_cycle_now() const { return external_now_ ? external_now_() : now_; }
   void post_external(uint64_t cycle, unsigned bank) {
-    ext_ = {true, false, cycle, bank, 0};
+    ext_ = {true, false, cycle, cycle, bank, 0};
   }
   bool external_pending() const { return ext_.pending; }
   uint64_t external_cycle() const { return ext_.cycle; }
-  bool take_external_grant(uint64_t& cycle) {
+  bool take_external_grant(uint64_t& asked, uint64_t& granted) {
     if (!ext_.granted) return false;
     ext_.granted = false;
-    cycle = ext_.grant;
+    asked = ext_.asked;
+    granted = ext_.grant;
     return true;
   }
   TcdmPort& fc_port() { return fc_port_; }
@@ -184,16 +186,23 @@ class Cluster {
   unsigned ext_id_;  ///< the FC's requester number in xbar_ (after the cores and the DMA's ports)
   struct External {
     bool pending = false, granted = false;
+    uint64_t asked = 0;  ///< the cycle of the access
     uint64_t cycle = 0;  ///< the cycle it requests (again, after a lost arbitration)
     unsigned bank = 0;
     uint64_t grant = 0;  ///< the cycle it was granted
   } ext_;
   TcdmPort fc_port_{*this, tcdm_};
-  /// The request was granted at now_: run_until returns (the SoC replays the FC's access).
-  void grant_external() {
+  /// The arbitration of now_ with the FC's request: granted (run_until then returns, and the SoC
+  /// replays the FC's access), or lost (it asks again the next cycle).
+  bool external_won(uint32_t losers) {
+    if (losers & (1u << ext_id_)) {
+      ext_.cycle = now_ + 1;
+      return false;
+    }
     ext_.pending = false;
     ext_.granted = true;
     ext_.grant = now_;
+    return true;
   }
   std::function<void(uint64_t, unsigned)> fc_dma_notify_;  ///< (cluster cycle, event 8 or 9)
   std::function<void()> fc_dma_block_;

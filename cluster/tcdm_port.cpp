@@ -22,19 +22,18 @@ uint32_t TcdmPort::serve(uint32_t offset, uint32_t value, unsigned size, bool wr
 uint32_t TcdmPort::access(uint32_t offset, uint32_t value, unsigned size, bool write,
                           const memory::Initiator& who) {
   if (fc_ == nullptr || who.core_index != 0) return serve(offset, value, size, write);
-  if (waiting_) {
+  uint64_t asked = 0, granted = 0;
+  if (cluster_.take_external_grant(asked, granted)) {
     // The replay of the instruction whose request the cluster has now granted (step 3).
-    uint64_t granted = 0;
-    if (!cluster_.take_external_grant(granted)) {
-      fc_->retry();  // not yet (the SoC runs the cluster first): keep waiting
-      return 0;
-    }
-    waiting_ = false;
     ++stats_.arbitrated;
-    const uint64_t lost = granted - asked_;
+    const uint64_t lost = granted - asked;
     stats_.conflict_cycles += lost;
     if (lost != 0) fc_->stall(to_fc_cycles_(lost), &sim::CoreStats::tcdm_conflict);
     return serve(offset, value, size, write);
+  }
+  if (cluster_.external_pending()) {
+    fc_->retry();  // not granted yet (the SoC runs the cluster first): keep waiting
+    return 0;
   }
   const uint64_t c = cluster_.external_cycle_now();
   if (!cluster_.busy()) return serve(offset, value, size, write);  // nothing can contend (step 1)
@@ -43,8 +42,6 @@ uint32_t TcdmPort::access(uint32_t offset, uint32_t value, unsigned size, bool w
     return serve(offset, value, size, write);
   }
   cluster_.post_external(c, TcdmInterconnect::bank_of(offset));  // step 2
-  waiting_ = true;
-  asked_ = c;
   fc_->retry();
   return 0;
 }

@@ -69,8 +69,6 @@ class TcdmPort final : public memory::Device {
   memory::Ram& tcdm_;
   sim::Core* fc_ = nullptr;
   std::function<uint64_t(uint64_t)> to_fc_cycles_;
-  bool waiting_ = false;  ///< a request is posted and the FC's instruction will replay
-  uint64_t asked_ = 0;    ///< its cluster cycle
   Stats stats_;
 };
 
