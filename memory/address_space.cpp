@@ -51,12 +51,9 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
 void AddressSpace::map_ram_timed(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
                                  std::string name, Device& port) {
   map_ram(base, size, ram, offset, latency, std::move(name));
-  for (auto& w : windows_)
-    if (w->base == base && w->ram == &ram) {
-      w->fast_size = 0;
-      w->timed = &port;
-    }
-  relink();
+  Window& w = *windows_.back();  // the window just mapped (the chunk table points at it)
+  w.fast_size = 0;
+  w.timed = &port;
 }
 
 void AddressSpace::map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency,
