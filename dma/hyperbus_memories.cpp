@@ -53,10 +53,12 @@ std::string HyperRamRegisters::write(uint32_t word, uint16_t value) {
       cr0_ = value;
       return "";
     case kCr1: cr1_ = value; return "";
-    default:
-      return fmt::format("no HyperRAM register at word address 0x{:x} (ID0 0x0, ID1 0x1, CR0 0x800, CR1 0x801)",
-                         word);
+    default: return no_register(word);
   }
+}
+
+std::string HyperRamRegisters::no_register(uint32_t word) {
+  return fmt::format("no HyperRAM register at word address 0x{:x} (ID0 0x0, ID1 0x1, CR0 0x800, CR1 0x801)", word);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -58,6 +58,8 @@ class HyperRamRegisters {
   std::optional<uint16_t> read(uint32_t word) const;
   /// Writes a register; returns why it is not possible ("" when done).
   std::string write(uint32_t word, uint16_t value);
+  /// The error for a word address where no register is.
+  static std::string no_register(uint32_t word);
   uint16_t cr0() const { return cr0_; }
   uint16_t cr1() const { return cr1_; }
   /// Initial access latency in bus clocks under CR0: the initial latency, doubled when fixed.

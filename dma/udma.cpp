@@ -433,8 +433,7 @@ void Udma::hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2) {
     uint32_t word = t.ext >> 1, words = t.size / 2;
     if (rx_tx == 0) {
       if (!ram_regs_.read(word))
-        fault(kHyper, rx_tx, t, now,
-              fmt::format("no HyperRAM register at word address 0x{:x} (ID0 0x0, ID1 0x1, CR0 0x800, CR1 0x801)", word));
+        fault(kHyper, rx_tx, t, now, HyperRamRegisters::no_register(word));
       for (uint32_t i = 0; i < words; ++i) {  // words past the registers read 0 [U]
         uint16_t v = ram_regs_.read(word + i).value_or(0);
         l2[2 * i] = static_cast<uint8_t>(v);
