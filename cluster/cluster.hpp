@@ -13,10 +13,11 @@
 // core happens in global cycle order, as a cycle-by-cycle loop would order them, but the host only
 // does the cross-core work once per access instead of once per core per cycle. Cores that sleep are
 // not visited. One shared state is touched outside data accesses: the shared instruction cache.
-// Its lookups carry the fetching core's cycle (a refill is ready at that cycle + penalty), but a core
-// running ahead fills and ages lines before a core that is behind in time looks them up, so LRU
-// order and refill waits can differ slightly from a strictly cycle-ordered model (seen: 1% of the
-// TCDM-conflict cycles of the 8-core benchmark).
+// Its lookups carry the fetching core's cycle (a refill is ready at that cycle + penalty, and the
+// LRU ages lines by the cycle of their last lookup, so hits in any order leave the same state), but
+// a core running ahead misses and fills lines before a core that is behind in time looks them up,
+// so refills and their waits can differ slightly from a strictly cycle-ordered model (seen: 1% of
+// the TCDM-conflict cycles of the 8-core benchmark).
 #pragma once
 
 #include <array>

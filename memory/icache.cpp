@@ -35,12 +35,11 @@ uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
   uint32_t line = pc >> line_shift_;
   uint32_t set = line & (sets_ - 1);
   Line* ways = &lines_[static_cast<size_t>(set) * cfg_.ways];
-  ++use_clock_;
   Line* victim = &ways[0];
   for (uint32_t w = 0; w < cfg_.ways; ++w) {
     Line& l = ways[w];
     if (l.valid && l.tag == line) {
-      l.last_use = use_clock_;
+      l.last_use = std::max(l.last_use, now);
       mru_[set] = static_cast<uint8_t>(w);
       if (l.ready_at > now) {
         ++stats_.refill_waits;
@@ -54,7 +53,7 @@ uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
   mru_[set] = static_cast<uint8_t>(victim - ways);
   victim->valid = true;
   victim->tag = line;
-  victim->last_use = use_clock_;
+  victim->last_use = now;
   victim->ready_at = now + cfg_.miss_penalty;
   return cfg_.miss_penalty;
 }

@@ -1,8 +1,9 @@
 // An instruction cache in front of L2 (and the ROM): the cluster's shared one and the FC's private
 // one are both this class (gap8/FACTS.md C "Instruction caches").
 //
-// Model: set-associative, LRU, lines of line_bytes; a fetch from a cacheable address looks up the
-// line; a miss stalls the fetching core for miss_penalty cycles and the line is then present for
+// Model: set-associative, LRU in simulated time (a line's age is the latest cycle it was looked up
+// at, whatever order the cores' lookups reach the cache in; ties evict the lower way), lines of
+// line_bytes; a fetch from a cacheable address looks up the line; a miss stalls the fetching core for miss_penalty cycles and the line is then present for
 // every core sharing the cache. A core that hits a line still being refilled by another core waits
 // for the refill to finish (so two cores missing together do not both get it early). Fetches from
 // TCDMs are not cached. Only line changes are looked up by the core (sim/core/core.cpp), so a loop
@@ -14,6 +15,7 @@
 // cluster cycles; the FC's is taken as one L2 access (8 cycles).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -52,7 +54,7 @@ class ICache {
     Line& l = lines_[static_cast<size_t>(line & (sets_ - 1)) * cfg_.ways + mru_[line & (sets_ - 1)]];
     if (enabled_ && l.valid && l.tag == line && l.ready_at <= now) {
       ++stats_.lookups;
-      l.last_use = ++use_clock_;
+      l.last_use = std::max(l.last_use, now);
       return 0;
     }
     return fetch_slow(pc, now);
@@ -69,7 +71,7 @@ class ICache {
     uint32_t tag = 0;
     bool valid = false;
     uint64_t ready_at = 0;   ///< cycle the refill completes
-    uint64_t last_use = 0;   ///< for LRU
+    uint64_t last_use = 0;   ///< the latest cycle of a lookup (LRU in simulated time, see fetch_slow)
   };
   struct Range {
     uint32_t base, size;
@@ -84,7 +86,6 @@ class ICache {
   std::vector<uint8_t> mru_;  ///< most recently used way per set
   std::vector<Range> ranges_;
   bool enabled_;
-  uint64_t use_clock_ = 0;
   ICacheStats stats_;
 };
 
