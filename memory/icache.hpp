@@ -3,10 +3,10 @@
 //
 // Model: set-associative, LRU in simulated time (a line's age is the latest cycle it was looked up
 // at, whatever order the cores' lookups reach the cache in; ties evict the lower way), lines of
-// line_bytes; a fetch from a cacheable address looks up the line; a miss stalls the fetching core for miss_penalty cycles and the line is then present for
-// every core sharing the cache. A core that hits a line still being refilled by another core waits
-// for the refill to finish (so two cores missing together do not both get it early). Fetches from
-// TCDMs are not cached. Only line changes are looked up by the core (sim/core/core.cpp), so a loop
+// line_bytes; a fetch from a cacheable address looks up the line; a miss stalls the fetching core
+// for miss_penalty cycles and the line is then present for every core sharing the cache. A core
+// that hits a line still being refilled by another core waits for the refill to finish (so two
+// cores missing together do not both get it early). Fetches from TCDMs are not cached. Only line changes are looked up by the core (sim/core/core.cpp), so a loop
 // inside one line costs one lookup.
 //
 // Sizes [M/U]: the SDK doc says cluster 16 KB shared, FC 4 KB; gvsoc models 4 KB and 1 KB with
