@@ -6,8 +6,8 @@
 // line_bytes; a fetch from a cacheable address looks up the line; a miss stalls the fetching core
 // for miss_penalty cycles and the line is then present for every core sharing the cache. A core
 // that hits a line still being refilled by another core waits for the refill to finish (so two
-// cores missing together do not both get it early). Fetches from TCDMs are not cached. Only line changes are looked up by the core (sim/core/core.cpp), so a loop
-// inside one line costs one lookup.
+// cores missing together do not both get it early). Fetches from TCDMs are not cached. Only line
+// changes are looked up by the core (sim/core/core.cpp), so a loop inside one line costs one lookup.
 //
 // Sizes [M/U]: the SDK doc says cluster 16 KB shared, FC 4 KB; gvsoc models 4 KB and 1 KB with
 // 16-byte lines and 4 ways. The defaults follow the SDK doc (silicon documentation over a model).
