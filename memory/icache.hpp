@@ -83,7 +83,7 @@ class ICache {
   unsigned line_shift_;
   uint32_t sets_;
   std::vector<Line> lines_;  ///< sets_ x ways
-  std::vector<uint8_t> mru_;  ///< most recently used way per set
+  std::vector<uint8_t> mru_;  ///< per set, the way looked up last: fetch()'s first guess (no effect on results)
   std::vector<Range> ranges_;
   bool enabled_;
   ICacheStats stats_;

@@ -8,8 +8,8 @@ namespace gap8::memory {
 namespace {
 
 constexpr uint32_t kL2 = 0x1C000000;
-// The default geometry: 16 KB, 16-byte lines, 4 ways -> 256 sets; lines 4 KB apart share a set.
-constexpr uint32_t kSetStride = 256 * 16;
+// Lines one way's size apart (size / ways bytes: 4 KB by default) share a set.
+constexpr uint32_t kSetStride = ICacheConfig{}.size_bytes / ICacheConfig{}.ways;
 
 ICache make() {
   ICache c("test icache", ICacheConfig{});
