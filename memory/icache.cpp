@@ -22,9 +22,11 @@ ICache::ICache(std::string name, const ICacheConfig& cfg)
 
 void ICache::flush() {
   for (Line& l : lines_) l.valid = false;
+  ++generation_;
 }
 
 uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
+  last_hit_ = nullptr;
   bool cacheable = false;
   for (const Range& r : ranges_)
     if (pc - r.base < r.size) cacheable = true;
@@ -45,11 +47,13 @@ uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
         ++stats_.refill_waits;
         return static_cast<uint32_t>(l.ready_at - now);
       }
+      last_hit_ = &l.last_use;
       return 0;
     }
     if (!l.valid || (victim->valid && l.last_use < victim->last_use)) victim = &l;
   }
   ++stats_.misses;
+  ++generation_;
   mru_[set] = static_cast<uint8_t>(victim - ways);
   victim->valid = true;
   victim->tag = line;

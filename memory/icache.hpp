@@ -55,12 +55,27 @@ class ICache {
     if (enabled_ && l.valid && l.tag == line && l.ready_at <= now) {
       ++stats_.lookups;
       l.last_use = std::max(l.last_use, now);
+      last_hit_ = &l.last_use;
       return 0;
     }
     return fetch_slow(pc, now);
   }
 
-  void set_enabled(bool on) { enabled_ = on; }
+  /// A fetcher's shortcut to a line it hit (Core keeps two): after a fetch() that returned 0 from a
+  /// lookup, last_hit() is that line's age, else nullptr. While generation() is unchanged (no
+  /// refill, flush or enable change since), the line is still present and ready, and
+  /// hit_again(age, now) is the same lookup as fetch() of that line at `now`.
+  uint64_t* last_hit() const { return last_hit_; }
+  uint64_t generation() const { return generation_; }
+  void hit_again(uint64_t* age, uint64_t now) {
+    ++stats_.lookups;
+    *age = std::max(*age, now);
+  }
+
+  void set_enabled(bool on) {
+    enabled_ = on;
+    ++generation_;
+  }
   bool enabled() const { return enabled_; }
   void flush();
   const ICacheStats& stats() const { return stats_; }
@@ -87,6 +102,8 @@ class ICache {
   std::vector<Range> ranges_;
   bool enabled_;
   ICacheStats stats_;
+  uint64_t* last_hit_ = nullptr;  ///< see last_hit()
+  uint64_t generation_ = 0;       ///< bumped by every refill, flush and enable change
 };
 
 /// The icache control block (FACTS.md C: ENABLE at 0x00 - the runtime writes 0xFFFFFFFF - and

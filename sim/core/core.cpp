@@ -235,6 +235,39 @@ void Core::hwloop_step(uint32_t pc) {
   h.hwloop_armed = h.hwloop[0].count != 0 || h.hwloop[1].count != 0;
 }
 
+// The instruction cache's lookup of a new line (the stall cycles): one of the two lines this core
+// hit last is looked up again through its memo while the cache has not changed since.
+[[gnu::always_inline]] inline uint32_t Core::icache_lookup(uint32_t pc, uint32_t line, uint64_t now) {
+  memory::ICache& ic = *icache_;
+  if (ic.generation() == memo_gen_) [[likely]] {
+    if (line == memo_line_[0]) {
+      ic.hit_again(memo_age_[0], now);
+      return 0;
+    }
+    if (line == memo_line_[1]) {
+      ic.hit_again(memo_age_[1], now);
+      return 0;
+    }
+  }
+  return icache_lookup_slow(pc, line, now);
+}
+
+uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
+  memory::ICache& ic = *icache_;
+  const uint32_t stall = ic.fetch(pc, now);
+  if (ic.generation() != memo_gen_) {
+    memo_gen_ = ic.generation();
+    memo_line_[0] = memo_line_[1] = ~0u;
+  }
+  if (uint64_t* age = ic.last_hit()) {
+    memo_line_[1] = memo_line_[0];
+    memo_age_[1] = memo_age_[0];
+    memo_line_[0] = line;
+    memo_age_[0] = age;
+  }
+  return stall;
+}
+
 template <bool kTrace>
 [[gnu::always_inline]] inline uint32_t Core::step_inline(const isa::DecodedInsn& d) {
   isa::Hart& h = hart_;
@@ -244,7 +277,7 @@ template <bool kTrace>
   if (const uint32_t line = pc >> icache_shift_; line != icache_line_) [[unlikely]] {
     icache_line_ = line;  // without an icache the shift is 31: one "line" for every GAP8 address
     if (icache_ != nullptr) {
-      uint32_t s = icache_->fetch(pc, h.cycle);
+      uint32_t s = icache_lookup(pc, line, h.cycle);
       cost += s;
       stats_.imiss += s;
     }

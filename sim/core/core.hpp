@@ -82,6 +82,7 @@ class Core {
     icache_ = c;
     icache_line_ = ~0u;
     icache_shift_ = c != nullptr ? c->line_shift() : 31;
+    memo_line_[0] = memo_line_[1] = ~0u;
   }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
@@ -182,6 +183,8 @@ class Core {
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
   void hwloop_step(uint32_t pc);
+  uint32_t icache_lookup(uint32_t pc, uint32_t line, uint64_t now);
+  uint32_t icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now);
   void count_external(bool is_load, uint32_t cycles);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   void take_refund(const isa::DecodedInsn& d);
@@ -201,6 +204,12 @@ class Core {
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
+  // The two lines this core hit last, with their ages in the cache (ICache::last_hit), valid while
+  // the cache's generation is memo_gen_: looking one up again is ICache::hit_again, which is the
+  // same lookup for less work. [0] is the newer.
+  uint32_t memo_line_[2] = {~0u, ~0u};
+  uint64_t* memo_age_[2] = {nullptr, nullptr};
+  uint64_t memo_gen_ = 0;
   uint64_t until_ = 0;
   uint64_t access_limit_ = 0;
   bool at_access_ = false;     ///< run(..., stop_at_memory) returned in front of a data access

@@ -1,5 +1,5 @@
 // The instruction cache model (memory/icache.hpp): misses, refill waits, uncached ranges, the
-// disabled cache, LRU in simulated time and flush.
+// disabled cache, LRU in simulated time, flush, and the fetcher's shortcut to a line it hit.
 #include <gtest/gtest.h>
 
 #include "memory/icache.hpp"
@@ -72,6 +72,36 @@ TEST(ICache, FlushInvalidatesEveryLine) {
   c.fetch(kL2, 0);
   c.flush();
   EXPECT_EQ(c.fetch(kL2, 100), c.config().miss_penalty);
+}
+
+// The fetcher's shortcut (Core's two-line memo): last_hit() names the line a fetch hit when it was
+// ready; hit_again() then does what fetch() of that line would, while generation() has not moved.
+TEST(ICache, LastHitAndGeneration) {
+  ICache c = make();
+  const uint64_t g0 = c.generation();
+  EXPECT_EQ(c.fetch(kL2, 0), c.config().miss_penalty);
+  EXPECT_EQ(c.last_hit(), nullptr) << "a miss is no hit";
+  EXPECT_NE(c.generation(), g0) << "a refill changes the cache";
+  EXPECT_EQ(c.fetch(kL2 + 4, 5), c.config().miss_penalty - 5);
+  EXPECT_EQ(c.last_hit(), nullptr) << "a refill wait is no hit on a ready line";
+  const uint64_t g1 = c.generation();
+  EXPECT_EQ(c.fetch(kL2, 100), 0u);
+  uint64_t* age = c.last_hit();
+  ASSERT_NE(age, nullptr);
+  EXPECT_EQ(c.generation(), g1) << "a hit changes nothing a memo depends on";
+  // hit_again at 1000 ages the line like fetch() would: B..E fill the set, and A, the newest, stays.
+  c.hit_again(age, 1000);
+  EXPECT_EQ(c.stats().lookups, 4u);
+  for (uint32_t i = 1; i <= 4; ++i) c.fetch(kL2 + i * kSetStride, 200 + i);
+  EXPECT_EQ(c.fetch(kL2, 2000), 0u) << "A was aged by hit_again";
+  EXPECT_EQ(c.fetch(0x10000000, 0), 0u);
+  EXPECT_EQ(c.last_hit(), nullptr) << "an uncached fetch is no lookup";
+  const uint64_t g2 = c.generation();
+  c.flush();
+  EXPECT_NE(c.generation(), g2);
+  const uint64_t g3 = c.generation();
+  c.set_enabled(false);
+  EXPECT_NE(c.generation(), g3);
 }
 
 }  // namespace
