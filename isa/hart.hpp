@@ -107,6 +107,20 @@ class Hart {
     mem_size = sizeof(T);
     mem->store<T>(addr, value);
   }
+  /// load() and store() where the memory's fast path applies (AddressSpace::load_fast): false,
+  /// and nothing done, otherwise.
+  template <typename T>
+  bool load_fast(uint32_t addr, T& v) {
+    mem_addr = addr;
+    mem_size = sizeof(T);
+    return mem->load_fast<T>(addr, v);
+  }
+  template <typename T>
+  bool store_fast(uint32_t addr, T value) {
+    mem_addr = addr;
+    mem_size = sizeof(T);
+    return mem->store_fast<T>(addr, value);
+  }
 
   uint32_t csr_read(uint32_t csr);
   void csr_write(uint32_t csr, uint32_t value);

@@ -31,8 +31,11 @@ void load_at(H& h, const D& d, uint32_t addr) {
   using U = std::make_unsigned_t<T>;
   h.x[d.rd] = widen(static_cast<T>(h.load<U>(addr)));
 }
+// The post-increment forms are the inner loops' loads and stores: their fast path (RAM) makes the
+// slow one (a device, an unmapped address) a tail call of the whole instruction, so that it saves
+// no registers. Nothing is written before the fast path fails, so the slow path starts afresh.
 template <typename T>
-void load_post(H& h, const D& d, uint32_t inc) {
+[[gnu::noinline]] void load_post_slow(H& h, const D& d, uint32_t inc) {
   using U = std::make_unsigned_t<T>;
   const uint32_t base = h.x[d.rs1];
   const U v = h.load<U>(base);
@@ -40,10 +43,28 @@ void load_post(H& h, const D& d, uint32_t inc) {
   h.x[d.rd] = widen(static_cast<T>(v));
 }
 template <typename T>
-void store_post(H& h, const D& d, uint32_t inc) {
+void load_post(H& h, const D& d, uint32_t inc) {
+  using U = std::make_unsigned_t<T>;
+  const uint32_t base = h.x[d.rs1];
+  U v;
+  if (!h.load_fast<U>(base, v)) [[unlikely]]
+    return load_post_slow<T>(h, d, inc);
+  h.x[d.rs1] = base + inc;
+  h.x[d.rd] = widen(static_cast<T>(v));
+}
+template <typename T>
+[[gnu::noinline]] void store_post_slow(H& h, const D& d, uint32_t inc) {
   const uint32_t base = h.x[d.rs1];
   const T v = static_cast<T>(h.x[d.rs2]);
   h.store<T>(base, v);
+  h.x[d.rs1] = base + inc;
+}
+template <typename T>
+void store_post(H& h, const D& d, uint32_t inc) {
+  const uint32_t base = h.x[d.rs1];
+  const T v = static_cast<T>(h.x[d.rs2]);
+  if (!h.store_fast<T>(base, v)) [[unlikely]]
+    return store_post_slow<T>(h, d, inc);
   h.x[d.rs1] = base + inc;
 }
 

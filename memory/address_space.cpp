@@ -42,7 +42,7 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w->ram_offset = offset;
   w->latency = latency;
   w->name = std::move(name);
-  w->bank_counts = bank_counts;
+  w->bank_counts = bank_counts != nullptr ? bank_counts : w->unbanked_counts;
   w->fast_size = size;
   windows_.push_back(std::move(w));
   relink();

@@ -36,9 +36,11 @@ struct Window {
   uint32_t latency = 1;    ///< cycles per access from this view
   std::string name;
   const Window* next = nullptr;  ///< the next window starting in the same chunk, by base
-  /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15), or nullptr:
-  /// the cluster counts each core's accesses to each TCDM bank here.
+  /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15): the cluster
+  /// counts each core's accesses to each TCDM bank here. A RAM window mapped without them counts
+  /// into unbanked_counts, which nobody reads (so the inline paths need no test); nullptr otherwise.
   uint64_t* bank_counts = nullptr;
+  uint64_t unbanked_counts[16] = {};
   /// The inline path serves accesses inside [base, base + fast_size): `size` for plain RAM, 0 for a
   /// device (and the unmapped sentinel) and for RAM behind a timed port.
   uint32_t fast_size = 0;
@@ -85,30 +87,44 @@ class AddressSpace {
 
   template <typename T>
   T load(uint32_t addr) {
-    const Window* w = chunks_[addr >> kChunkBits];
-    uint32_t off = addr - w->base;
-    if (uint64_t{off} + sizeof(T) <= w->fast_size) [[likely]] {
-      T v;
-      std::memcpy(&v, w->host + off, sizeof(T));
-      stall_ += w->latency - 1;
-      if (w->bank_counts != nullptr) ++w->bank_counts[(off >> 2) & 15];
+    T v;
+    if (load_fast(addr, v)) [[likely]]
       return v;
-    }
     return static_cast<T>(slow_load(addr, sizeof(T)));
   }
 
   template <typename T>
   void store(uint32_t addr, T value) {
+    if (store_fast(addr, value)) [[likely]]
+      return;
+    slow_store(addr, static_cast<uint32_t>(value), sizeof(T));
+  }
+
+  /// The fast paths of load() and store() alone (RAM in the window's fast range): false, and
+  /// nothing done, where load() or store() would take their slow path. For callers that make the
+  /// slow case a tail call, so that the fast one saves no registers.
+  template <typename T>
+  bool load_fast(uint32_t addr, T& v) {
     const Window* w = chunks_[addr >> kChunkBits];
     uint32_t off = addr - w->base;
-    if (uint64_t{off} + sizeof(T) <= w->fast_size) [[likely]] {
-      std::memcpy(w->host + off, &value, sizeof(T));
-      w->ram->note_store(w->ram_offset + off, sizeof(T));
-      stall_ += w->latency - 1;
-      if (w->bank_counts != nullptr) ++w->bank_counts[(off >> 2) & 15];
-      return;
-    }
-    slow_store(addr, static_cast<uint32_t>(value), sizeof(T));
+    if (uint64_t{off} + sizeof(T) > w->fast_size) [[unlikely]]
+      return false;
+    std::memcpy(&v, w->host + off, sizeof(T));
+    stall_ += w->latency - 1;
+    ++w->bank_counts[(off >> 2) & 15];
+    return true;
+  }
+  template <typename T>
+  bool store_fast(uint32_t addr, T value) {
+    const Window* w = chunks_[addr >> kChunkBits];
+    uint32_t off = addr - w->base;
+    if (uint64_t{off} + sizeof(T) > w->fast_size) [[unlikely]]
+      return false;
+    std::memcpy(w->host + off, &value, sizeof(T));
+    w->ram->note_store(w->ram_offset + off, sizeof(T));
+    stall_ += w->latency - 1;
+    ++w->bank_counts[(off >> 2) & 15];
+    return true;
   }
 
   /// Debugger/loader access: no latency, no device side effects beyond the device's own read/write.
