@@ -295,17 +295,20 @@ template <bool kTrace>
     }
   }
   hazard_mask_ = 0;  // set again by this instruction if it is a load or a mul, or redirects
-  uint32_t divisor = 0;
-  if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
-    // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
-    uint32_t v = h.x[d.rs2];
-    bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
-    divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
-  }
   h.npc = pc + d.len;
-  d.exec(h, d);
-  h.x[0] = 0;
-  if (d.timing_class != static_cast<uint8_t>(TimingClass::kSimple)) [[unlikely]] {
+  if (d.timing_class == static_cast<uint8_t>(TimingClass::kSimple)) [[likely]] {
+    d.exec(h, d);
+    h.x[0] = 0;
+  } else {
+    uint32_t divisor = 0;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
+      // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
+      uint32_t v = h.x[d.rs2];
+      bool is_signed = (isa::bits(d.raw, 14, 12) & 1) == 0;
+      divisor = (is_signed && static_cast<int32_t>(v) < 0) ? 0u - v : v;
+    }
+    d.exec(h, d);
+    h.x[0] = 0;
     if (blocked_) [[unlikely]] {
       // An event-unit wait: undo the load, sleep, replay it when woken.
       blocked_ = false;
