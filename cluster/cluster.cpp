@@ -154,15 +154,19 @@ void Cluster::check_halted(sim::Core& core) {
 [[gnu::always_inline]] inline void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
   sim::Core& core = *core_ptrs_[c];
   current_ = &core;
-  core.run_to_access(until, access_limit);
+  const uint64_t at = core.run_to_access(until, access_limit);
   current_ = nullptr;
-  const sim::CoreState st = core.state();
-  if (st == sim::CoreState::kHalted) [[unlikely]]
+  const uint32_t bit = 1u << c;
+  if (at != sim::Core::kNotAtAccess) [[likely]] {  // running, in front of an access: settle(c) in short
+    at_access_ |= bit;
+    need_ &= ~bit;
+    cal_.remove(c);
+    cal_.insert(c, at, now_);
+    return;
+  }
+  at_access_ &= ~bit;
+  if (core.state() == sim::CoreState::kHalted) [[unlikely]]
     check_halted(core);  // the debugger's halt hook, or a fault
-  if (core.stopped_at_access() && st == sim::CoreState::kRunning)
-    at_access_ |= 1u << c;
-  else
-    at_access_ &= ~(1u << c);
   settle(c);
 }
 

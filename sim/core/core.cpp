@@ -450,9 +450,14 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
   }
 }
 
+uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
+  run(until, true, access_limit);
+  return at_access_ && state_ == CoreState::kRunning ? hart_.cycle : kNotAtAccess;
+}
+
 [[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {
   if (observer_ != nullptr || irq_ready() || state_ != CoreState::kRunning) [[unlikely]]
-    return run(until, true, access_limit);
+    return run_to_access_general(until, access_limit);
   at_access_ = false;
   until_ = until;
   access_limit_ = access_limit;
@@ -461,10 +466,12 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
   // As run()'s loop: after an illegal CSR trapped, or when the loop was cut short for an interrupt
   // alone, the general entry goes on (it takes the interrupt first).
   if (!guarded([&] { loop<false, true>(); })) [[unlikely]]
-    return run(until, true, access_limit);
-  if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning && !at_access_) [[unlikely]]
-    return run(until, true, access_limit);
-  return hart_.cycle;
+    return run_to_access_general(until, access_limit);
+  if (at_access_) [[likely]]
+    return hart_.cycle;  // the loop returns in front of an access only while running
+  if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning) [[unlikely]]
+    return run_to_access_general(until, access_limit);
+  return kNotAtAccess;
 }
 
 void Core::sleep_until(uint64_t cycle) {

@@ -94,8 +94,10 @@ class Core {
   uint64_t run(uint64_t until, bool stop_at_memory = false, uint64_t access_limit = 0);
   /// run(until, true, access_limit) for the cluster's scheduler, which calls it at nearly every data
   /// access of every core: the plain loop entered directly when there is no observer and no
-  /// interrupt to take (the general entry otherwise). Same results as run().
+  /// interrupt to take (the general entry otherwise). Same results as run(), but returns the cycle
+  /// of the data access it stopped in front of (the core is then running), or kNotAtAccess.
   uint64_t run_to_access(uint64_t until, uint64_t access_limit);
+  static constexpr uint64_t kNotAtAccess = UINT64_MAX;
   /// After run(..., true): whether it stopped in front of a data access, and its address.
   bool stopped_at_access() const { return at_access_; }
   uint32_t pending_access_addr() const { return access_addr_; }
@@ -177,6 +179,7 @@ class Core {
   template <bool kTrace>
   uint32_t step_inline(const isa::DecodedInsn& d);
   void handle_illegal_csr(const isa::IllegalCsr& e);
+  uint64_t run_to_access_general(uint64_t until, uint64_t access_limit);
   template <typename F>
   bool guarded(F&& body);
   const isa::DecodedInsn& fetch_fast(uint32_t pc);
