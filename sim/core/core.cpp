@@ -94,7 +94,8 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
     word |= (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24);
   }
   decoder_.decode(word, d);
-  d.timing_class = static_cast<uint8_t>(timing_class_of(d.tags));
+  d.timing_class = static_cast<uint8_t>(d.def == isa::Decoder::kIllegalDef ? TimingClass::kIllegal
+                                                                          : timing_class_of(d.tags));
   if (d.len == 4) d.touches |= kRedirectBit;  // a 4-byte instruction pays for an unaligned redirect
   code_cache_->ram().note_code(code_ram_offset_ + off, d.len);
   return d;
@@ -211,6 +212,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       stats_.elw += t.elw_cycles - 1;
       break;
     case TimingClass::kSimple:
+    case TimingClass::kIllegal:
       break;
   }
   (void)pc;
@@ -295,11 +297,14 @@ template <bool kTrace>
     }
   }
   hazard_mask_ = 0;  // set again by this instruction if it is a load or a mul, or redirects
-  h.npc = pc + d.len;
+  // A simple instruction's semantics do not read or write npc (only control flow does): it is
+  // kept in a register and stored only where something reads it (hardware loops, observers).
+  uint32_t next = pc + d.len;
   if (d.timing_class == static_cast<uint8_t>(TimingClass::kSimple)) [[likely]] {
     d.exec(h, d);
     h.x[0] = 0;
   } else {
+    h.npc = next;
     uint32_t divisor = 0;
     if (d.timing_class == static_cast<uint8_t>(TimingClass::kDiv)) [[unlikely]] {
       // div/rem (funct3 100, 110) time on |divisor|; divu/remu (101, 111) on the divisor as is.
@@ -331,17 +336,24 @@ template <bool kTrace>
     } else {
       cost += dynamic_cost(d, pc, divisor);
     }
+    next = h.npc;
   }
   prev_writes_ = d.writes;
-  if (h.hwloop_armed) [[unlikely]]
+  if (h.hwloop_armed) [[unlikely]] {
+    h.npc = next;
     hwloop_step(pc);
+    next = h.npc;
+  }
   ++stats_.instructions;
   stats_.compressed += d.rvc;
   stats_.mac_insns += d.mac;
   ++h.instret;
   h.cycle += cost;
-  if constexpr (kTrace) observer_->retire(*this, d, pc, cost);
-  h.pc = h.npc;
+  if constexpr (kTrace) {
+    h.npc = next;
+    observer_->retire(*this, d, pc, cost);
+  }
+  h.pc = next;
   return cost;
 }
 

@@ -31,6 +31,9 @@ enum class TimingClass : uint8_t {
   kEbreak,
   kElw,
   kHwLoopSetup,
+  /// An illegal word: it throws, or, with illegal_traps, its semantics take the trap (writing npc,
+  /// which simple instructions never do). No extra cycles.
+  kIllegal,
 };
 
 TimingClass timing_class_of(uint32_t tags);
