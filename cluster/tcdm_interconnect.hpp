@@ -59,10 +59,12 @@ class TcdmInterconnect {
  private:
   unsigned nreq_;
   std::array<uint32_t, kBanks> requests_{};
-  std::array<uint8_t, kBanks> next_priority_{};  ///< round-robin pointer per bank
+  /// Round-robin pointer per bank: the last winner + 1, nreq_ standing for 0 (no requester is at or
+  /// after nreq_, so the search wraps to the lowest one: the same grant, with no wrap to compute).
+  std::array<uint8_t, kBanks> next_priority_{};
   uint32_t busy_banks_ = 0;
   std::array<BankStats, kBanks> banks_{};
-  std::vector<RequesterStats> requesters_;
+  std::array<RequesterStats, kMaxRequesters> requesters_{};
 };
 
 }  // namespace gap8::cluster
