@@ -106,7 +106,7 @@ struct InsnDef {
 
 /// One instruction as the core executes it: operands extracted once, the row it came from, and two
 /// bytes the core's timing fills in when it caches the decoding.
-struct DecodedInsn {
+struct alignas(64) DecodedInsn {
   ExecFn exec = nullptr;  ///< nullptr: not decoded yet
   int32_t imm = 0;
   int32_t imm2 = 0;
