@@ -123,6 +123,16 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   return extra + mem;
 }
 
+// A conditional branch's cycles beyond its issue cycle (the taken penalty) and its counts.
+[[gnu::always_inline]] inline uint32_t Core::branch_cost() {
+  ++stats_.branches;
+  if (!hart_.taken) return 0;
+  ++stats_.taken_branches;
+  stats_.branch += timing_.branch_taken_penalty;
+  hazard_mask_ |= (hart_.npc >> 1) & kRedirectBit;
+  return timing_.branch_taken_penalty;
+}
+
 // Cost of everything but the issue cycle and the load-use stall, for instructions that are not
 // kSimple. Runs after the semantics, so it sees the branch outcome, npc and the data address.
 uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor) {
@@ -141,13 +151,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       break;
     }
     case TimingClass::kBranch:
-      ++stats_.branches;
-      if (h.taken) {
-        ++stats_.taken_branches;
-        extra += t.branch_taken_penalty;
-        stats_.branch += t.branch_taken_penalty;
-        hazard_mask_ |= (h.npc >> 1) & kRedirectBit;
-      }
+      extra += branch_cost();
       break;
     case TimingClass::kJal:
       ++stats_.jumps;
@@ -332,7 +336,9 @@ template <bool kTrace>
       return cost;
     }
     if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
-      cost += data_access_cost(d, true);  // the common case, kept inline (no refund: loads)
+      cost += data_access_cost(d, true);  // the common cases, kept inline (no refund: loads)
+    } else if (d.timing_class == static_cast<uint8_t>(TimingClass::kBranch)) {
+      cost += branch_cost();
     } else {
       cost += dynamic_cost(d, pc, divisor);
     }

@@ -190,6 +190,7 @@ class Core {
   uint32_t icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now);
   void count_external(bool is_load, uint32_t cycles);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
+  uint32_t branch_cost();
   void take_refund(const isa::DecodedInsn& d);
   void take_interrupt();
   bool irq_ready() const { return hart_.mip != 0 && (hart_.mstatus & isa::kMstatusMie) != 0; }
