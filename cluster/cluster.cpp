@@ -160,8 +160,7 @@ void Cluster::check_halted(sim::Core& core) {
   if (at != sim::Core::kNotAtAccess) [[likely]] {  // running, in front of an access: settle(c) in short
     at_access_ |= bit;
     need_ &= ~bit;
-    cal_.remove(c);
-    cal_.insert(c, at, now_);
+    cal_.move(c, at, now_);
     return;
   }
   at_access_ &= ~bit;
@@ -192,8 +191,7 @@ void Cluster::check_halted(sim::Core& core) {
     sim::Core& core = *core_ptrs_[c];
     if (losers & (1u << c)) {
       core.stall(1, &sim::CoreStats::tcdm_conflict);
-      cal_.remove(c);
-      cal_.insert(c, core.cycle(), now_);
+      cal_.move(c, core.cycle(), now_);
       continue;
     }
     run_alone(c, until, first + 1);

@@ -258,6 +258,25 @@ class Cluster {
       const unsigned s = static_cast<unsigned>(at[c] % kSlots);
       if ((slot[s] &= ~bit) == 0) occupied &= ~(uint64_t{1} << s);
     }
+    /// remove(c) then insert(c, t, now), in one pass.
+    void move(unsigned c, uint64_t t, uint64_t now) {
+      const uint32_t bit = 1u << c;
+      if (!(members & bit)) {
+        members |= bit;
+      } else if (far & bit) {
+        far &= ~bit;
+      } else {
+        const unsigned s = static_cast<unsigned>(at[c] % kSlots);
+        if ((slot[s] &= ~bit) == 0) occupied &= ~(uint64_t{1} << s);
+      }
+      at[c] = t;
+      if (t - now >= kSlots) {
+        far |= bit;
+        return;
+      }
+      slot[t % kSlots] |= bit;
+      occupied |= uint64_t{1} << (t % kSlots);
+    }
     void clear() {
       for (uint64_t o = occupied; o != 0; o &= o - 1) slot[static_cast<unsigned>(__builtin_ctzll(o))] = 0;
       occupied = 0;
