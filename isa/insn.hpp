@@ -122,6 +122,7 @@ struct alignas(64) DecodedInsn {
   uint8_t mac = 0;        ///< 1 for a MAC or dot-product row (tag kMac): added as is, like rvc
   uint32_t tags = 0;      ///< copy of the row's tags
   uint32_t touches = 0;   ///< reads | writes: the registers a load-use or mul hazard can hit
+  uint32_t rd_written = 0;  ///< writes & reg_bit(rd): the result a load-use or mul hazard waits for (set by the core)
 };
 
 /// A group of rows tried in order after the groups before it (base first, then extensions).

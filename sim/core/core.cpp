@@ -97,6 +97,7 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   d.timing_class = static_cast<uint8_t>(d.def == isa::Decoder::kIllegalDef ? TimingClass::kIllegal
                                                                           : timing_class_of(d.tags));
   if (d.len == 4) d.touches |= kRedirectBit;  // a 4-byte instruction pays for an unaligned redirect
+  d.rd_written = d.writes & isa::reg_bit(d.rd);
   code_cache_->ram().note_code(code_ram_offset_ + off, d.len);
   return d;
 }
@@ -108,7 +109,7 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   uint32_t extra = 0;
   if (is_load) {
     ++stats_.loads;
-    load_rd_mask_ = d.writes & isa::reg_bit(d.rd);
+    load_rd_mask_ = d.rd_written;
     mul_rd_mask_ = 0;
     hazard_mask_ = load_rd_mask_;
   } else {
@@ -168,7 +169,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       break;
     }
     case TimingClass::kMul:
-      mul_rd_mask_ = t.mul_result_latency > 1 ? (d.writes & isa::reg_bit(d.rd)) : 0;
+      mul_rd_mask_ = t.mul_result_latency > 1 ? d.rd_written : 0;
       load_rd_mask_ = 0;
       hazard_mask_ = mul_rd_mask_;
       break;
