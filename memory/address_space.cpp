@@ -41,6 +41,7 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w->ram = &ram;
   w->ram_offset = offset;
   w->latency = latency;
+  w->extra_latency = latency - 1;
   w->name = std::move(name);
   w->bank_counts = bank_counts != nullptr ? bank_counts : w->unbanked_counts;
   w->fast_size = size;
@@ -63,6 +64,7 @@ void AddressSpace::map_device(uint32_t base, uint32_t size, Device& dev, uint32_
   w->size = size;
   w->device = &dev;
   w->latency = latency;
+  w->extra_latency = latency - 1;
   w->name = std::move(name);
   windows_.push_back(std::move(w));
   relink();

@@ -34,6 +34,7 @@ struct Window {
   uint32_t ram_offset = 0; ///< offset of base inside ram (aliases map part of a RAM)
   Device* device = nullptr;
   uint32_t latency = 1;    ///< cycles per access from this view
+  uint32_t extra_latency = 0;  ///< latency - 1: what an access adds to the stall
   std::string name;
   const Window* next = nullptr;  ///< the next window starting in the same chunk, by base
   /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15): the cluster
@@ -110,7 +111,7 @@ class AddressSpace {
     if (uint64_t{off} + sizeof(T) > w->fast_size) [[unlikely]]
       return false;
     std::memcpy(&v, w->host + off, sizeof(T));
-    stall_ += w->latency - 1;
+    stall_ += w->extra_latency;
     ++w->bank_counts[(off >> 2) & 15];
     return true;
   }
@@ -122,7 +123,7 @@ class AddressSpace {
       return false;
     std::memcpy(w->host + off, &value, sizeof(T));
     w->ram->note_store(w->ram_offset + off, sizeof(T));
-    stall_ += w->latency - 1;
+    stall_ += w->extra_latency;
     ++w->bank_counts[(off >> 2) & 15];
     return true;
   }
