@@ -275,6 +275,27 @@ uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
   return stall;
 }
 
+// An event-unit wait during the current access (block()): the instruction is undone, the core sleeps
+// and replays it when woken; or, after retry(), runs it again at the next run(). Returns the cycles
+// the instruction took (the stalls before its issue; and its issue cycle, asleep, unless retried).
+uint32_t Core::undo_blocked(uint32_t pc, uint32_t cost) {
+  isa::Hart& h = hart_;
+  blocked_ = false;
+  std::memcpy(h.x, blocked_regs_, sizeof h.x);  // as they were when the device blocked: before any write of the insn
+  h.npc = pc;
+  until_ = 0;
+  view_.take_stall_cycles();
+  if (retry_) {  // runs again at the next run(): only the stalls before its issue happened
+    retry_ = false;
+    h.cycle += cost - 1;
+    return cost - 1;
+  }
+  state_ = CoreState::kSleeping;
+  h.cycle += cost;
+  stats_.elw += cost;
+  return cost;
+}
+
 template <bool kTrace>
 [[gnu::always_inline]] inline uint32_t Core::step_inline(const isa::DecodedInsn& d) {
   isa::Hart& h = hart_;
@@ -308,6 +329,15 @@ template <bool kTrace>
   if (d.timing_class == static_cast<uint8_t>(TimingClass::kSimple)) [[likely]] {
     d.exec(h, d);
     h.x[0] = 0;
+  } else if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
+    // Loads have a call site of their own, so that the host predicts each site's few targets
+    // better. A load does not move npc.
+    h.npc = next;
+    d.exec(h, d);
+    h.x[0] = 0;
+    if (blocked_) [[unlikely]]
+      return undo_blocked(pc, cost);
+    cost += data_access_cost(d, true);  // no refund: loads
   } else {
     h.npc = next;
     uint32_t divisor = 0;
@@ -319,26 +349,9 @@ template <bool kTrace>
     }
     d.exec(h, d);
     h.x[0] = 0;
-    if (blocked_) [[unlikely]] {
-      // An event-unit wait: undo the load, sleep, replay it when woken.
-      blocked_ = false;
-      std::memcpy(h.x, blocked_regs_, sizeof h.x);  // as they were when the device blocked: before any write of the insn
-      h.npc = pc;
-      until_ = 0;
-      view_.take_stall_cycles();
-      if (retry_) {  // runs again at the next run(): only the stalls before its issue happened
-        retry_ = false;
-        h.cycle += cost - 1;
-        return cost - 1;
-      }
-      state_ = CoreState::kSleeping;
-      h.cycle += cost;
-      stats_.elw += cost;
-      return cost;
-    }
-    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
-      cost += data_access_cost(d, true);  // the common cases, kept inline (no refund: loads)
-    } else if (d.timing_class == static_cast<uint8_t>(TimingClass::kBranch)) {
+    if (blocked_) [[unlikely]]
+      return undo_blocked(pc, cost);
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kBranch)) {  // inline: the common case
       cost += branch_cost();
     } else {
       cost += dynamic_cost(d, pc, divisor);

@@ -191,6 +191,7 @@ class Core {
   void count_external(bool is_load, uint32_t cycles);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   uint32_t branch_cost();
+  uint32_t undo_blocked(uint32_t pc, uint32_t cost);
   void take_refund(const isa::DecodedInsn& d);
   void take_interrupt();
   bool irq_ready() const { return hart_.mip != 0 && (hart_.mstatus & isa::kMstatusMie) != 0; }
