@@ -8,7 +8,10 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <type_traits>
 
 #include "isa/insn.hpp"
 #include "memory/ram.hpp"
@@ -17,7 +20,18 @@ namespace gap8::sim {
 
 class DecodeCache final : public memory::CodeObserver {
  public:
-  explicit DecodeCache(memory::Ram& ram) : ram_(ram), slots_(ram.size() / 2) {
+  explicit DecodeCache(memory::Ram& ram) : ram_(ram), count_(ram.size() / 2) {
+    // All-zero slots are undecoded ones (exec == nullptr). They come from calloc, whose large blocks
+    // are fresh pages that the OS zeroes when first touched, so only the pages of the slots of code
+    // that runs are ever touched (the L2's 256 K slots are 16 MB: zeroing them all was most of
+    // gap8sim's start-up time).
+    static_assert(std::is_trivially_copyable_v<isa::DecodedInsn> &&
+                  std::is_trivially_destructible_v<isa::DecodedInsn>);
+    constexpr size_t kAlign = alignof(isa::DecodedInsn);
+    storage_.reset(static_cast<unsigned char*>(std::calloc(count_ * sizeof(isa::DecodedInsn) + kAlign, 1)));
+    if (!storage_) throw std::bad_alloc();
+    const auto at = (reinterpret_cast<uintptr_t>(storage_.get()) + kAlign - 1) & ~uintptr_t{kAlign - 1};
+    slots_ = reinterpret_cast<isa::DecodedInsn*>(at);  // the objects begin to exist there (implicit-lifetime type)
     ram.set_code_observer(this);
   }
   ~DecodeCache() override { ram_.set_code_observer(nullptr); }
@@ -25,19 +39,24 @@ class DecodeCache final : public memory::CodeObserver {
   DecodeCache& operator=(const DecodeCache&) = delete;
 
   memory::Ram& ram() { return ram_; }
-  isa::DecodedInsn* slots() { return slots_.data(); }
+  isa::DecodedInsn* slots() { return slots_; }
 
   void code_written(uint32_t offset, uint32_t size) override {
     uint32_t first = offset >= 2 ? (offset - 2) / 2 : 0;
     uint32_t last = (offset + size - 1) / 2;
-    for (uint32_t i = first; i <= last && i < slots_.size(); ++i) slots_[i].exec = nullptr;
+    for (uint32_t i = first; i <= last && i < count_; ++i) slots_[i].exec = nullptr;
     ++invalidations_;
   }
   uint64_t invalidations() const { return invalidations_; }
 
  private:
+  struct Free {
+    void operator()(unsigned char* p) const { std::free(p); }
+  };
   memory::Ram& ram_;
-  std::vector<isa::DecodedInsn> slots_;
+  size_t count_;
+  std::unique_ptr<unsigned char[], Free> storage_;
+  isa::DecodedInsn* slots_ = nullptr;
   uint64_t invalidations_ = 0;
 };
 
