@@ -76,11 +76,14 @@ void AddressSpace::relink() {
   std::vector<Window*> sorted;
   for (auto& w : windows_) sorted.push_back(w.get());
   std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->base < b->base; });
-  for (size_t i = 0; i < sorted.size(); ++i)
-    for (size_t j = i + 1; j < sorted.size(); ++j)
-      if (overlaps(sorted[i]->base, sorted[i]->size, sorted[j]->base, sorted[j]->size))
-        throw std::logic_error(fmt::format("windows {} and {} overlap in {}", sorted[i]->name,
-                                           sorted[j]->name, name_));
+  // By base, a window overlaps an earlier one exactly when it starts before the furthest end so far.
+  const Window* furthest = nullptr;
+  for (const Window* w : sorted) {
+    if (furthest != nullptr && overlaps(furthest->base, furthest->size, w->base, w->size))
+      throw std::logic_error(fmt::format("windows {} and {} overlap in {}", furthest->name, w->name, name_));
+    if (furthest == nullptr || uint64_t{w->base} + w->size > uint64_t{furthest->base} + furthest->size)
+      furthest = w;
+  }
   chunks_.fill(&unmapped_);
   std::array<Window*, kChunks> last{};
   for (Window* w : sorted) {
