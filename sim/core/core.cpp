@@ -362,9 +362,11 @@ template <bool kTrace>
   }
   prev_writes_ = d.writes;
   if (h.hwloop_armed) [[unlikely]] {
-    h.npc = next;
-    hwloop_step(pc);
-    next = h.npc;
+    if (pc == h.hwloop[0].end || pc == h.hwloop[1].end) {  // hwloop_step acts at a loop's end only
+      h.npc = next;
+      hwloop_step(pc);
+      next = h.npc;
+    }
   }
   ++stats_.instructions;
   stats_.compressed += d.rvc;
