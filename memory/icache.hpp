@@ -61,7 +61,7 @@ class ICache {
     return fetch_slow(pc, now);
   }
 
-  /// A fetcher's shortcut to a line it hit (Core keeps four): after a fetch() that returned 0 from a
+  /// A fetcher's shortcut to a line it hit (Core keeps sixteen): after a fetch() that returned 0 from a
   /// lookup, last_hit() is that line's age, else nullptr. While generation() is unchanged (no
   /// refill, flush or enable change since), the line is still present and ready, and
   /// hit_again(age, now) is the same lookup as fetch() of that line at `now`.

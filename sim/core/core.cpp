@@ -3,9 +3,7 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cstdlib>
-#include <iterator>
 #include <cstring>
 
 #include "isa/bits.hpp"
@@ -244,17 +242,14 @@ void Core::hwloop_step(uint32_t pc) {
   h.hwloop_armed = h.hwloop[0].count != 0 || h.hwloop[1].count != 0;
 }
 
-// The instruction cache's lookup of a new line (the stall cycles): one of the lines this core
-// hit last is looked up again through its memo while the cache has not changed since.
+// The instruction cache's lookup of a new line (the stall cycles): a line this core hit before is
+// looked up again through its memo while the cache has not changed since.
 [[gnu::always_inline]] inline uint32_t Core::icache_lookup(uint32_t pc, uint32_t line, uint64_t now) {
   memory::ICache& ic = *icache_;
-  if (ic.generation() == memo_gen_) [[likely]] {
-    for (unsigned i = 0; i < kMemoLines; ++i) {
-      if (line == memo_line_[i]) {
-        ic.hit_again(memo_age_[i], now);
-        return 0;
-      }
-    }
+  const IcacheMemo& m = memo_[line % kMemoLines];
+  if (m.line == line && ic.generation() == memo_gen_) [[likely]] {
+    ic.hit_again(m.age, now);
+    return 0;
   }
   return icache_lookup_slow(pc, line, now);
 }
@@ -264,16 +259,9 @@ uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
   const uint32_t stall = ic.fetch(pc, now);
   if (ic.generation() != memo_gen_) {
     memo_gen_ = ic.generation();
-    std::fill(std::begin(memo_line_), std::end(memo_line_), ~0u);
+    for (IcacheMemo& m : memo_) m.line = ~0u;
   }
-  if (uint64_t* age = ic.last_hit()) {  // the newest first; the oldest drops out
-    for (unsigned i = kMemoLines - 1; i > 0; --i) {
-      memo_line_[i] = memo_line_[i - 1];
-      memo_age_[i] = memo_age_[i - 1];
-    }
-    memo_line_[0] = line;
-    memo_age_[0] = age;
-  }
+  if (uint64_t* age = ic.last_hit()) memo_[line % kMemoLines] = {line, age};
   return stall;
 }
 

@@ -82,7 +82,7 @@ class Core {
     icache_ = c;
     icache_line_ = ~0u;
     icache_shift_ = c != nullptr ? c->line_shift() : 31;
-    for (uint32_t& l : memo_line_) l = ~0u;
+    for (IcacheMemo& m : memo_) m.line = ~0u;
   }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
@@ -209,12 +209,15 @@ class Core {
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
-  // The lines this core hit last, with their ages in the cache (ICache::last_hit), valid while the
-  // cache's generation is memo_gen_: looking one up again is ICache::hit_again, which is the same
-  // lookup for less work. [0] is the newest. Four: a loop over two lines and the code around it.
-  static constexpr unsigned kMemoLines = 4;
-  uint32_t memo_line_[kMemoLines] = {~0u, ~0u, ~0u, ~0u};
-  uint64_t* memo_age_[kMemoLines] = {};
+  // Lines this core hit, with their ages in the cache (ICache::last_hit), direct-mapped by line,
+  // valid while the cache's generation is memo_gen_: looking one up again is ICache::hit_again,
+  // which is the same lookup for less work. 16 lines: 256 bytes of code, a kernel's loop nest.
+  struct IcacheMemo {
+    uint32_t line = ~0u;
+    uint64_t* age = nullptr;
+  };
+  static constexpr unsigned kMemoLines = 16;
+  IcacheMemo memo_[kMemoLines];
   uint64_t memo_gen_ = 0;
   uint64_t until_ = 0;
   uint64_t access_limit_ = 0;
