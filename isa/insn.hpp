@@ -104,8 +104,9 @@ struct InsnDef {
   ExecFn exec;
 };
 
-/// One instruction as the core executes it: operands extracted once, the row it came from, and two
-/// bytes the core's timing fills in when it caches the decoding.
+/// One instruction as the core executes it: operands extracted once, the row it came from, and the
+/// fields the core's timing fills in when it caches the decoding (timing_class, rd_written). 64
+/// bytes, aligned: the core finds a decoded slot with a shift, not a multiply by 48.
 struct alignas(64) DecodedInsn {
   ExecFn exec = nullptr;  ///< nullptr: not decoded yet
   int32_t imm = 0;
