@@ -211,7 +211,8 @@ class Core {
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
   // Lines this core hit, with their ages in the cache (ICache::last_hit), direct-mapped by line,
   // valid while the cache's generation is memo_gen_: looking one up again is ICache::hit_again,
-  // which is the same lookup for less work. 16 lines: 256 bytes of code, a kernel's loop nest.
+  // which is the same lookup for less work. 16 lines (256 bytes of code with 16-byte lines): a
+  // kernel's loop nest.
   struct IcacheMemo {
     uint32_t line = ~0u;
     uint64_t* age = nullptr;
