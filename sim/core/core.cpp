@@ -484,17 +484,19 @@ uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
     return run_to_access_general(until, access_limit);
   at_access_ = false;
   until_ = until;
+  run_until_ = until;  // until_ may be cut to 0 during the loop; access_limit_ is not changed
   access_limit_ = access_limit;
   stop_requested_ = false;
   irq_stop_ = false;
   // As run()'s loop: after an illegal CSR trapped, or when the loop was cut short for an interrupt
-  // alone, the general entry goes on (it takes the interrupt first).
+  // alone, the general entry goes on (it takes the interrupt first). The arguments are read back
+  // from members, so that they are not kept on the host's stack across the loop.
   if (!guarded([&] { loop<false, true>(); })) [[unlikely]]
-    return run_to_access_general(until, access_limit);
+    return run_to_access_general(run_until_, access_limit_);
   if (at_access_) [[likely]]
     return hart_.cycle;  // the loop returns in front of an access only while running
   if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning) [[unlikely]]
-    return run_to_access_general(until, access_limit);
+    return run_to_access_general(run_until_, access_limit_);
   return kNotAtAccess;
 }
 

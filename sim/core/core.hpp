@@ -222,6 +222,7 @@ class Core {
   uint64_t memo_gen_ = 0;
   uint64_t until_ = 0;
   uint64_t access_limit_ = 0;
+  uint64_t run_until_ = 0;  ///< run_to_access's `until` (until_ may be cut short during the loop)
   bool at_access_ = false;     ///< run(..., stop_at_memory) returned in front of a data access
   uint32_t access_addr_ = 0;   ///< that access's address
   std::function<void()> wake_hook_;
