@@ -50,7 +50,8 @@ void Core::reset(uint32_t pc) {
   hart_.pc = pc;
   hart_.npc = pc;
   state_ = CoreState::kRunning;
-  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = prev_writes_ = 0;
+  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = 0;
+  prev_ = &kNoInsn;
 }
 
 void Core::fault(const std::string& what) const {
@@ -162,7 +163,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       break;
     case TimingClass::kJalr: {
       ++stats_.jumps;
-      uint32_t e = t.jump_penalty + ((prev_writes_ & isa::reg_bit(d.rs1)) ? t.jalr_dependency_stall : 0);
+      uint32_t e = t.jump_penalty + ((prev_->writes & isa::reg_bit(d.rs1)) ? t.jalr_dependency_stall : 0);
       extra += e;
       stats_.jump += e;
       hazard_mask_ |= (h.npc >> 1) & kRedirectBit;
@@ -348,7 +349,7 @@ template <bool kTrace>
     }
     next = h.npc;
   }
-  prev_writes_ = d.writes;
+  prev_ = &d;
   if (h.hwloop_armed) [[unlikely]] {
     if (pc == h.hwloop[0].end || pc == h.hwloop[1].end) {  // hwloop_step acts at a loop's end only
       h.npc = next;
@@ -444,7 +445,8 @@ void Core::take_interrupt() {
   ++interrupts_;
   hart_.cycle += timing_.trap_entry_cycles;
   stats_.multicycle += timing_.trap_entry_cycles;
-  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = prev_writes_ = 0;
+  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = 0;
+  prev_ = &kNoInsn;
   icache_line_ = ~0u;
 }
 

@@ -246,7 +246,11 @@ class Core {
   /// test of touches & hazard_mask_ covers the load-use, mul and unaligned-target rules.
   static constexpr uint32_t kRedirectBit = 1;
   uint32_t hazard_mask_ = 0;    ///< load_rd_mask_ | mul_rd_mask_ | kRedirectBit of the previous instruction
-  uint32_t prev_writes_ = 0;    ///< registers written by the previous instruction
+  /// The previous instruction's slot (its `writes`: the jalr dependency rule). A slot's fields change
+  /// only when it is decoded again, which only a fetch of that slot does: so they are those of the
+  /// instruction that ran. kNoInsn (writes nothing) after a reset or an interrupt entry.
+  static inline const isa::DecodedInsn kNoInsn{};
+  const isa::DecodedInsn* prev_ = &kNoInsn;
   bool blocked_ = false;             ///< set by block() during the current instruction
   bool retry_ = false;               ///< set by retry(): the blocked instruction runs again, no sleep
   uint32_t blocked_regs_[32] = {};  ///< the registers when block() was called
