@@ -1,7 +1,7 @@
 // The SoC register models of issue 11 (sim/soc): FC timer, FLL, SoC event generator and FIFO, APB
 // SoC control, PMU, the unmodelled-register report and the stuck-poll detector; interrupt entry in
-// the hart and the event unit's acknowledge and level events; the uDMA's SPIM and I2C command
-// streams and the camera-frame loader (dma/udma_streams.hpp).
+// the hart and the event unit's acknowledge and level events. The uDMA's command streams and the
+// camera frames: tests/unit/udma_streams_test.cpp.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "cluster/event_unit.hpp"
-#include "dma/udma_streams.hpp"
 #include "isa/hart.hpp"
 #include "sim/error.hpp"
 #include "sim/soc/apb_soc_ctrl.hpp"
@@ -295,52 +294,3 @@ TEST(EventUnitIrq, AcknowledgeClearsAndLevelEventsStay) {
 
 }  // namespace
 }  // namespace gap8::soc
-
-namespace gap8::dma {
-namespace {
-
-std::vector<uint8_t> words(std::initializer_list<uint32_t> ws) {
-  std::vector<uint8_t> b;
-  for (uint32_t w : ws)
-    for (int i = 0; i < 4; ++i) b.push_back(static_cast<uint8_t>(w >> (8 * i)));
-  return b;
-}
-
-TEST(SpimStream, PayloadAcrossTransfersEotAndRx) {
-  std::string sent;
-  int eots = 0;
-  SpimStream s([&](const uint8_t* p, size_t n) { sent.append(reinterpret_cast<const char*>(p), n); },
-               [&] { ++eots; });
-  // CFG, SOT, SEND_ADDR + operand, TX_DATA of 24 bits (3 bytes + 1 padding): commands in one
-  // transfer, the data in the next, then RX_DATA of 16 bits and EOT with event.
-  std::vector<uint8_t> a = words({0x00000004u, 0x10000000u, 0x3000001Fu, 0x41424344u, 0x60000017u});
-  EXPECT_EQ(s.feed(a.data(), a.size()), 0u);
-  std::vector<uint8_t> b = {'x', 'y', 'z', 0};
-  std::vector<uint8_t> c = words({0x7000000Fu, 0x90000001u, 0x90000000u});
-  b.insert(b.end(), c.begin(), c.end());
-  EXPECT_EQ(s.feed(b.data(), b.size()), 2u);  // 16 RX bits
-  EXPECT_EQ(sent, "xyz");
-  EXPECT_EQ(eots, 1);  // the second EOT has no event bit
-}
-
-TEST(I2cStream, WritesAndReads) {
-  I2cStream s;
-  // START, WR 0x48, WR 0x01, WR 0x00, START, WR 0x49, RPT 3 RD_ACK, RD_NACK, STOP, CFG 2 bytes
-  std::vector<uint8_t> b = {0x00, 0x80, 0x48, 0x80, 0x01, 0x80, 0x00, 0x00, 0x80, 0x49,
-                            0xC0, 0x03, 0x40, 0x60, 0x20, 0xE0, 0x40, 0x60};
-  EXPECT_EQ(s.feed(b.data(), b.size()), 4u);
-  EXPECT_EQ(s.writes(), 4u);
-}
-
-TEST(CameraFrames, LoadsAPgmAndRejectsOthers) {
-  CameraFrames f;
-  f.load(std::string(GAP8SIM_SHARED_DIR) + "/dronet/himax/test_2_frame_22.pgm");
-  ASSERT_EQ(f.frames.size(), 1u);
-  EXPECT_EQ(f.frames[0].size(), 324u * 244u);
-  EXPECT_EQ(f.frames[0][0], 47u);
-  EXPECT_THROW(f.load("/nonexistent.pgm"), NoInputError);
-  EXPECT_THROW(f.load(std::string(GAP8SIM_SOURCE_DIR) + "/README.md"), BadInputError);
-}
-
-}  // namespace
-}  // namespace gap8::dma

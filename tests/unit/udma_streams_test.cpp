@@ -1,5 +1,6 @@
-// The uDMA's command streams and the CPI's output (dma/udma_streams.hpp): SPIM repeats, the CPI
-// slicing window, byte order and RGB filter.
+// The uDMA's command streams and the camera frames (dma/udma_streams.hpp): SPIM commands across
+// transfers and repeats, I2C commands and the HiMax register file, the PGM loader, the CPI's
+// slicing window, byte order, RGB filter and frame drop.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,6 +17,42 @@ std::vector<uint8_t> words(std::initializer_list<uint32_t> w) {
   for (uint32_t v : w)
     for (int i = 0; i < 4; ++i) b.push_back(static_cast<uint8_t>(v >> (8 * i)));
   return b;
+}
+
+TEST(SpimStream, PayloadAcrossTransfersEotAndRx) {
+  std::string sent;
+  int eots = 0;
+  SpimStream s([&](const uint8_t* p, size_t n) { sent.append(reinterpret_cast<const char*>(p), n); },
+               [&] { ++eots; });
+  // CFG, SOT, SEND_ADDR + operand, TX_DATA of 24 bits (3 bytes + 1 padding): commands in one
+  // transfer, the data in the next, then RX_DATA of 16 bits and EOT with event.
+  std::vector<uint8_t> a = words({0x00000004u, 0x10000000u, 0x3000001Fu, 0x41424344u, 0x60000017u});
+  EXPECT_EQ(s.feed(a.data(), a.size()), 0u);
+  std::vector<uint8_t> b = {'x', 'y', 'z', 0};
+  std::vector<uint8_t> c = words({0x7000000Fu, 0x90000001u, 0x90000000u});
+  b.insert(b.end(), c.begin(), c.end());
+  EXPECT_EQ(s.feed(b.data(), b.size()), 2u);  // 16 RX bits
+  EXPECT_EQ(sent, "xyz");
+  EXPECT_EQ(eots, 1);  // the second EOT has no event bit
+}
+
+TEST(I2cStream, WritesAndReads) {
+  I2cStream s;
+  // START, WR 0x48, WR 0x01, WR 0x00, START, WR 0x49, RPT 3 RD_ACK, RD_NACK, STOP, CFG 2 bytes
+  std::vector<uint8_t> b = {0x00, 0x80, 0x48, 0x80, 0x01, 0x80, 0x00, 0x00, 0x80, 0x49,
+                            0xC0, 0x03, 0x40, 0x60, 0x20, 0xE0, 0x40, 0x60};
+  EXPECT_EQ(s.feed(b.data(), b.size()), 4u);
+  EXPECT_EQ(s.writes(), 4u);
+}
+
+TEST(CameraFrames, LoadsAPgmAndRejectsOthers) {
+  CameraFrames f;
+  f.load(std::string(GAP8SIM_SHARED_DIR) + "/dronet/himax/test_2_frame_22.pgm");
+  ASSERT_EQ(f.frames.size(), 1u);
+  EXPECT_EQ(f.frames[0].size(), 324u * 244u);
+  EXPECT_EQ(f.frames[0][0], 47u);
+  EXPECT_THROW(f.load("/nonexistent.pgm"), NoInputError);
+  EXPECT_THROW(f.load(std::string(GAP8SIM_SOURCE_DIR) + "/README.md"), BadInputError);
 }
 
 TEST(SpimStream, RepeatRunsTheBodyNTimesAcrossTransfers) {
