@@ -17,32 +17,23 @@ const std::vector<RegName>& SocEventGenerator::reg_names() {
 void SocEventGenerator::raise(unsigned id, uint64_t ps) {
   if (id >= soc_event::kCount) throw std::logic_error(fmt::format("SoC event {} does not exist", id));
   ++counts_[id];
-  if (!cl_masked(id)) {
-    if (cl_fifo_.size() >= kFifoDepth)
-      throw GuestFault(fmt::format("cluster SoC-event FIFO overflow: {} events not popped (event {} lost)",
-                                   cl_fifo_.size(), id));
-    cl_fifo_.push_back(static_cast<uint8_t>(id));
-    if (cl_event_) cl_event_(ps);
-  }
-  if (fc_masked(id)) return;
-  if (fifo_.size() >= kFifoDepth)
-    throw GuestFault(fmt::format("FC SoC-event FIFO overflow: {} events not popped (event {} lost)",
-                                 fifo_.size(), id));
-  fifo_.push_back(static_cast<uint8_t>(id));
-  if (fc_event_) fc_event_(ps);
+  if (!cl_masked(id)) push(cl_fifo_, "cluster", id, ps, cl_event_);
+  if (!fc_masked(id)) push(fifo_, "FC", id, ps, fc_event_);
 }
 
-uint32_t SocEventGenerator::cl_pop() {
-  if (cl_fifo_.empty()) return 0;
-  uint32_t v = (1u << 31) | cl_fifo_.front();
-  cl_fifo_.pop_front();
-  return v;
+void SocEventGenerator::push(std::deque<uint8_t>& fifo, const char* owner, unsigned id, uint64_t ps,
+                             const std::function<void(uint64_t)>& notify) {
+  if (fifo.size() >= kFifoDepth)
+    throw GuestFault(fmt::format("{} SoC-event FIFO overflow: {} events not popped (event {} lost)", owner,
+                                 fifo.size(), id));
+  fifo.push_back(static_cast<uint8_t>(id));
+  if (notify) notify(ps);
 }
 
-uint32_t SocEventGenerator::pop() {
-  if (fifo_.empty()) return 0;
-  uint32_t v = (1u << 31) | fifo_.front();
-  fifo_.pop_front();
+uint32_t SocEventGenerator::pop_from(std::deque<uint8_t>& fifo) {
+  if (fifo.empty()) return 0;
+  uint32_t v = (1u << 31) | fifo.front();
+  fifo.pop_front();
   return v;
 }
 

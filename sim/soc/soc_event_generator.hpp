@@ -60,13 +60,13 @@ class SocEventGenerator final : public memory::Device {
   /// SoC event `id` happens at time ps.
   void raise(unsigned id, uint64_t ps);
   /// The FC's FIFO: pop one entry ((1 << 31) | id, or 0 when empty).
-  uint32_t pop();
+  uint32_t pop() { return pop_from(fifo_); }
   bool fifo_empty() const { return fifo_.empty(); }
   size_t fifo_size() const { return fifo_.size(); }
   bool fc_masked(unsigned id) const { return (regs_[id < 32 ? kFcLsb : kFcMsb] >> (id & 31)) & 1u; }
   /// The cluster's FIFO, the same way; cl_event(ps): it became or stays non-empty at time ps.
   void set_cluster_event(std::function<void(uint64_t ps)> cl_event) { cl_event_ = std::move(cl_event); }
-  uint32_t cl_pop();
+  uint32_t cl_pop() { return pop_from(cl_fifo_); }
   bool cl_fifo_empty() const { return cl_fifo_.empty(); }
   bool cl_masked(unsigned id) const { return (regs_[id < 32 ? kClLsb : kClMsb] >> (id & 31)) & 1u; }
   uint64_t raised(unsigned id) const { return id < soc_event::kCount ? counts_[id] : 0; }
@@ -75,6 +75,10 @@ class SocEventGenerator final : public memory::Device {
 
  private:
   static constexpr unsigned kFcMsb = 1, kFcLsb = 2, kClMsb = 3, kClLsb = 4;
+  /// Both FIFOs work alike: push (a GuestFault naming `owner` when full) and pop.
+  static void push(std::deque<uint8_t>& fifo, const char* owner, unsigned id, uint64_t ps,
+                   const std::function<void(uint64_t)>& notify);
+  static uint32_t pop_from(std::deque<uint8_t>& fifo);
   std::function<void(uint64_t)> fc_event_, cl_event_;
   std::function<uint64_t(const memory::Initiator&)> now_ps_;
   PeripheralReport* report_ = nullptr;
