@@ -60,10 +60,7 @@ void PowerMeter::finish() {
   }
 }
 
-std::string PowerMeter::clock_changes() const {
-  if (!soc_.fc_clock().changed() && !soc_.cl_clock().changed()) return "";
-  return fmt::format("FC {}; cluster {}", soc_.fc_clock().describe(), soc_.cl_clock().describe());
-}
+std::string PowerMeter::clock_changes() const { return soc_.clock_changes(); }
 
 PowerMeter::Window PowerMeter::window() const {
   Window w;

@@ -146,7 +146,7 @@ Gap8Soc::Gap8Soc(SocConfig config)
   });
   // A cluster core's event to the FC happens at that core's time (the cluster's now() lags a core
   // running alone through its accesses).
-  fc_eu_.set_external_clock([this] { return fc_clock_.cycles_ceil(cl_clock_.ps(cluster_->activity_now())); });
+  fc_eu_.set_external_clock([this] { return cl_to_fc_cycle(cluster_->activity_now()); });
 
   // The cluster DMA reaches L2 and the FC TCDM. An FC-queued transfer's end raises event 8 (ELE) or
   // 9 (ILE, the DMA IRQ line) in the FC's event unit [U: the SDK's FC side polls STATUS]; its
@@ -154,9 +154,9 @@ Gap8Soc::Gap8Soc(SocConfig config)
   memory::AddressSpace& dv = cluster_->dma_view();
   dv.map_ram(kL2Base, kL2Size, l2_, 0, 1, "L2");
   dv.map_ram(kFcTcdmBase, kFcTcdmSize, fc_tcdm_, 0, 1, "FC TCDM");
-  auto cl_to_fc = [this](uint64_t cycle) { return fc_clock_.cycles_ceil(cl_clock_.ps(cycle)); };
-  cluster_->set_fc_dma([this, cl_to_fc](uint64_t cycle, unsigned e) { fc_eu_.trigger(1, e, cl_to_fc(cycle)); },
-                       [this] { fc_->block(&sim::CoreStats::dma_wait); }, [this, cl_to_fc](uint64_t cycle) { fc_->wake(cl_to_fc(cycle)); });
+  cluster_->set_fc_dma([this](uint64_t cycle, unsigned e) { fc_eu_.trigger(1, e, cl_to_fc_cycle(cycle)); },
+                       [this] { fc_->block(&sim::CoreStats::dma_wait); },
+                       [this](uint64_t cycle) { fc_->wake(cl_to_fc_cycle(cycle)); });
 
   // The micro-DMA: its events go through the SoC event generator (FC mask, FIFO, event 27).
   udma_.set_clock([this](const memory::Initiator& who) { return now_ps(who); });
@@ -296,6 +296,11 @@ void Gap8Soc::set_clock(unsigned i, double mhz, uint64_t ps) {
     if (!cl_clock_.change(c, mhz)) return;
     cluster_->stop();
   }
+}
+
+std::string Gap8Soc::clock_changes() const {
+  if (!fc_clock_.changed() && !cl_clock_.changed()) return "";
+  return fmt::format("FC {}; cluster {}", fc_clock_.describe(), cl_clock_.describe());
 }
 
 void Gap8Soc::on_exit(uint32_t status) {

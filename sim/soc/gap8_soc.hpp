@@ -130,6 +130,9 @@ class Gap8Soc {
   /// Sets clock domain i (0 = FC/SoC, 1 = cluster) to mhz from time ps on (the FLLs call it; a
   /// domain that has run past ps changes at its current cycle).
   void set_clock(unsigned i, double mhz, uint64_t ps);
+  /// When the program changed a clock: both domains' frequencies over time ("FC 50 MHz at reset,
+  /// 100 MHz from 12.345 us; cluster 100 MHz at reset"); "" otherwise.
+  std::string clock_changes() const;
   PeripheralReport& peripheral_report() { return report_; }
 
   /// Any observer of retired instructions (the tracer, the profiler, the debugger) on all nine
@@ -164,6 +167,8 @@ class Gap8Soc {
   uint64_t fc_ps() const { return fc_clock_.ps(fc_->cycle()); }
   uint64_t cl_ps() const { return cl_clock_.ps(cluster_->now()); }
   uint64_t now_ps(const memory::Initiator& who) const;
+  /// The first FC cycle edge at or after cluster cycle edge `cycle`.
+  uint64_t cl_to_fc_cycle(uint64_t cycle) const { return fc_clock_.cycles_ceil(cl_clock_.ps(cycle)); }
   uint32_t pc_of(const memory::Initiator& who) const;
   uint64_t next_timed_event_ps() const { return std::min(udma_.next_event_ps(), fc_timer_.next_event_ps()); }
   /// Maps a SoC register block into every view through the report and the poll detector.

@@ -65,8 +65,7 @@ void print_summary(soc::Gap8Soc& soc, const soc::RunResult& r, double host_s) {
   // The final frequencies; a program that programmed an FLL gets the list (sim/soc/fll.hpp).
   fmt::print("simulated time   {:.3f} us (FC {} MHz: {} cycles; cluster {} MHz: {} cycles)\n",
              r.simulated_us, soc.fc_clock().mhz(), r.fc_cycles, soc.cl_clock().mhz(), r.cluster_cycles);
-  if (soc.fc_clock().changed() || soc.cl_clock().changed())
-    fmt::print("clock changes    FC {}; cluster {}\n", soc.fc_clock().describe(), soc.cl_clock().describe());
+  if (std::string c = soc.clock_changes(); !c.empty()) fmt::print("clock changes    {}\n", c);
   fmt::print("instructions     {} (FC {}, cluster {})\n", r.instructions, r.fc_instructions,
              r.cluster_instructions);
   fmt::print("{:<5} {:>12} {:>12} {:>6} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>12}\n", "core",
