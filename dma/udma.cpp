@@ -34,9 +34,9 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
       ram_reset_latency_clk_(HyperRamRegisters::latency_of(config.hyperram_cr0)),
       flash_(config.hyperflash_size, config.flash) {
   if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
-      !(config_.hyper_max_mhz > 0) || !(soc_mhz > 0))
+      !(config_.hyper_max_mhz > 0))
     throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
-  set_soc_mhz(soc_mhz);
+  set_soc_mhz(soc_mhz);  // checks the SoC clock
 }
 
 void Udma::set_soc_mhz(double soc_mhz) {

@@ -7,5 +7,4 @@ set_tests_properties(soc.fll_summary PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME soc.fll_power COMMAND gap8sim --power ${_fll_elf})
 set_tests_properties(soc.fll_power PROPERTIES PASS_REGULAR_EXPRESSION
   "clocks +changed by the program: FC 50 MHz at reset, 100\\.007[0-9]* MHz from")
-add_test(NAME soc.fll_bad_mode COMMAND gap8sim --fll sometimes ${_fll_elf})
-set_tests_properties(soc.fll_bad_mode PROPERTIES WILL_FAIL TRUE)
+gap8sim_cli_test(fll_bad_mode ELF ${_fll_elf} ARGS --fll;sometimes EXIT 64 STDERR "--fll expects follow or fixed, not 'sometimes'")

@@ -50,13 +50,14 @@ void Fll::write(uint32_t offset, uint32_t value, unsigned size, const memory::In
     case 0x4: {
       r.conf1 = value;
       double mhz = conf1_hz(value) / 1e6;
+      const char* fll = i ? "cluster" : "SoC";  // the FLL's name, and the clock domain it drives
       const char* domain = i ? "cluster" : "FC";
       if (mode_ == FllMode::kFixed) {
         if (report_ != nullptr && std::fabs(mhz - reset_mhz_[i]) > kSnapTolerance * reset_mhz_[i])
           report_->note_once(fmt::format("fll{}-{:.2f}", i, mhz),
                              fmt::format("FLL {} programmed to {:.2f} MHz (CONF1 0x{:08x}); the simulated {} clock "
                                          "stays at {} MHz (--fll fixed)",
-                                         i ? "cluster" : "SoC", mhz, value, domain, reset_mhz_[i]));
+                                         fll, mhz, value, domain, reset_mhz_[i]));
         return;
       }
       if (!(value & (1u << 31)) || (value & 0xFFFF) == 0) {
@@ -64,7 +65,7 @@ void Fll::write(uint32_t offset, uint32_t value, unsigned size, const memory::In
           report_->note_once(fmt::format("fll{}-openloop", i),
                              fmt::format("FLL {} CONF1 0x{:08x}: open-loop mode or multiplier 0 is not modelled; "
                                          "the {} clock is unchanged",
-                                         i ? "cluster" : "SoC", value, domain));
+                                         fll, value, domain));
         return;
       }
       if (set_clock_) set_clock_(i, selected_mhz(i, mhz), who);
