@@ -45,8 +45,8 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w->name = std::move(name);
   w->bank_counts = bank_counts != nullptr ? bank_counts : w->unbanked_counts;
   w->fast_size = size;
+  link(w.get());
   windows_.push_back(std::move(w));
-  relink();
 }
 
 void AddressSpace::map_ram_timed(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
@@ -66,39 +66,33 @@ void AddressSpace::map_device(uint32_t base, uint32_t size, Device& dev, uint32_
   w->latency = latency;
   w->extra_latency = latency - 1;
   w->name = std::move(name);
+  link(w.get());
   windows_.push_back(std::move(w));
-  relink();
 }
 
-void AddressSpace::relink() {
-  // Rebuild the chunk table: windows sorted by base, each chunk pointing at the first window that
-  // overlaps it, windows of a chunk chained by `next`.
-  std::vector<Window*> sorted;
-  for (auto& w : windows_) sorted.push_back(w.get());
-  std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->base < b->base; });
-  // By base, a window overlaps an earlier one exactly when it starts before the furthest end so far.
-  const Window* furthest = nullptr;
-  for (const Window* w : sorted) {
-    if (furthest != nullptr && overlaps(furthest->base, furthest->size, w->base, w->size))
-      throw std::logic_error(fmt::format("windows {} and {} overlap in {}", furthest->name, w->name, name_));
-    if (furthest == nullptr || uint64_t{w->base} + w->size > uint64_t{furthest->base} + furthest->size)
-      furthest = w;
-  }
-  chunks_.fill(&unmapped_);
-  std::array<Window*, kChunks> last{};
-  for (Window* w : sorted) {
-    w->next = nullptr;
-    uint32_t first = w->base >> kChunkBits;
-    uint32_t lastc = static_cast<uint32_t>((uint64_t{w->base} + w->size - 1) >> kChunkBits);
-    for (uint32_t c = first; c <= lastc; ++c) {
-      if (chunks_[c] == &unmapped_) {
-        chunks_[c] = w;
-      } else if (last[c] != nullptr && last[c]->next == nullptr) {
-        last[c]->next = w;
-      }
-      last[c] = w;
-    }
-  }
+void AddressSpace::link(Window* w) {
+  // Windows are kept sorted by base; a window overlaps another exactly when its neighbours by base
+  // reach into it (the windows already linked do not overlap each other).
+  auto at = std::upper_bound(by_base_.begin(), by_base_.end(), w->base,
+                             [](uint32_t base, const Window* o) { return base < o->base; });
+  if (at != by_base_.begin() && overlaps((*(at - 1))->base, (*(at - 1))->size, w->base, w->size))
+    throw std::logic_error(fmt::format("windows {} and {} overlap in {}", (*(at - 1))->name, w->name, name_));
+  if (at != by_base_.end() && overlaps((*at)->base, (*at)->size, w->base, w->size))
+    throw std::logic_error(fmt::format("windows {} and {} overlap in {}", w->name, (*at)->name, name_));
+  at = by_base_.insert(at, w);
+  // The windows of a chunk are chained by `next` in base order: a window's next is its successor by
+  // base when that starts in the window's last chunk (only the last chunk can hold later windows).
+  auto last_chunk = [](const Window* v) {
+    return static_cast<uint32_t>((uint64_t{v->base} + v->size - 1) >> kChunkBits);
+  };
+  auto chain = [&](Window* v, auto succ) {
+    v->next = succ != by_base_.end() && ((*succ)->base >> kChunkBits) <= last_chunk(v) ? *succ : nullptr;
+  };
+  chain(w, at + 1);
+  if (at != by_base_.begin()) chain(*(at - 1), at);
+  // Each chunk points at the first window by base that overlaps it.
+  for (uint32_t c = w->base >> kChunkBits; c <= last_chunk(w); ++c)
+    if (chunks_[c] == &unmapped_ || chunks_[c]->base > w->base) chunks_[c] = w;
 }
 
 const Window* AddressSpace::find(uint32_t addr) const {

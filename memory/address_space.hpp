@@ -133,13 +133,15 @@ class AddressSpace {
   void debug_write(uint32_t addr, uint32_t value, unsigned size);
 
  private:
-  void relink();
+  /// Adds a window to the chunk table (throws if it overlaps a window already mapped).
+  void link(Window* w);
   uint32_t slow_load(uint32_t addr, unsigned size);
   void slow_store(uint32_t addr, uint32_t value, unsigned size);
   uint32_t access(uint32_t addr, uint32_t value, unsigned size, bool write, bool count_latency);
 
   std::string name_;
-  std::vector<std::unique_ptr<Window>> windows_;
+  std::vector<std::unique_ptr<Window>> windows_;  ///< in the order they were mapped
+  std::vector<Window*> by_base_;                  ///< the same windows, sorted by base
   std::array<const Window*, kChunks> chunks_{};
   Window unmapped_;  ///< sentinel: host == nullptr, device == nullptr
   Initiator who_;

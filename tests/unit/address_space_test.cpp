@@ -105,6 +105,29 @@ TEST(AddressSpace, OverlappingWindowsAreRejected) {
   }
 }
 
+TEST(AddressSpace, FindsEveryWindowWhateverTheOrderTheyWereMappedIn) {
+  // Several windows share a 1 MB chunk of the table, one spans three chunks and ends in a chunk
+  // shared with later windows; mapped out of base order, so that each insertion re-chains its
+  // neighbours. Each window is found at its first and last byte, and the gaps are unmapped.
+  struct Span { uint32_t base, size; const char* name; };
+  const Span spans[] = {{0x1A102000, 0x100, "c"},    {0x1A100000, 0x100, "a"},
+                        {0x1A300800, 0x100, "e"},    {0x1A101000, 0x80, "b"},
+                        {0x1A1FFF00, 0x100700, "d"}, {0x1A300F00, 0x10, "f"}};
+  RecordingDevice dev;
+  AddressSpace as("chunks");
+  for (const Span& s : spans) as.map_device(s.base, s.size, dev, 1, s.name);
+  for (const Span& s : spans) {
+    ASSERT_NE(as.find(s.base), nullptr) << s.name;
+    EXPECT_EQ(as.find(s.base)->name, s.name);
+    EXPECT_EQ(as.find(s.base + s.size - 1)->name, s.name);
+  }
+  for (uint32_t gap : {0x1A0FFFFFu, 0x1A100100u, 0x1A101080u, 0x1A1FFEFFu, 0x1A300700u, 0x1A3007FFu,
+                       0x1A300900u, 0x1A300F10u})
+    EXPECT_EQ(as.find(gap), nullptr) << std::hex << gap;
+  EXPECT_THROW(as.map_device(0x1A2FFFFF, 0x2, dev, 1, "into d"), std::logic_error);
+  EXPECT_THROW(as.map_device(0x1A300700, 0x200, dev, 1, "into e"), std::logic_error);
+}
+
 TEST(AddressSpace, FindAndFindRamRespectWindowBounds) {
   Ram r("R", 0x1000);
   RecordingDevice dev;
