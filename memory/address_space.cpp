@@ -80,6 +80,7 @@ void AddressSpace::link(Window* w) {
   if (at != by_base_.end() && overlaps((*at)->base, (*at)->size, w->base, w->size))
     throw std::logic_error(fmt::format("windows {} and {} overlap in {}", w->name, (*at)->name, name_));
   at = by_base_.insert(at, w);
+  mru_ = {};  // (the window it held may have changed: map_ram_timed drops the fast range)
   // The windows of a chunk are chained by `next` in base order: a window's next is its successor by
   // base when that starts in the window's last chunk (only the last chunk can hold later windows).
   auto last_chunk = [](const Window* v) {
@@ -150,10 +151,21 @@ uint32_t AddressSpace::access(uint32_t addr, uint32_t value, unsigned size, bool
   return w->device->read(off, size, who_);
 }
 
+void AddressSpace::remember(uint32_t addr, unsigned size) {
+  const Window* w = chunks_[addr >> kChunkBits];
+  const uint32_t off = addr - w->base;
+  if (uint64_t{off} + size > w->fast_size) return;  // a device, a timed port, unmapped, another window
+  mru_ = {w->base, w->fast_size, w->host, w->bank_counts, w->ram, w->ram_offset, w->extra_latency};
+}
+
+// The slow paths: the access itself (access() counts and moves the data as the inline path does),
+// after which an access to the same RAM window takes the inline path.
 uint32_t AddressSpace::slow_load(uint32_t addr, unsigned size) {
+  remember(addr, size);
   return access(addr, 0, size, false, true);
 }
 void AddressSpace::slow_store(uint32_t addr, uint32_t value, unsigned size) {
+  remember(addr, size);
   access(addr, value, size, true, true);
 }
 uint32_t AddressSpace::debug_read(uint32_t addr, unsigned size) {

@@ -4,10 +4,11 @@
 // FC, and the cluster L1 and cluster peripherals on a cluster core (gap8/FACTS.md C). So every core
 // holds a pointer to an AddressSpace, and the SoC builds one per kind of core.
 //
-// Lookup is one table load per access, not a search: the 4 GB space is cut into 4096 chunks of 1 MB,
-// each pointing at the first window that overlaps it. RAM windows are alone in their chunk on GAP8, so
-// the inlined fast path is "table load, subtract, compare, memcpy". Devices and chunks that hold several
-// windows (the SoC peripherals) take the out-of-line slow path.
+// Lookup is not a search: the 4 GB space is cut into 4096 chunks of 1 MB, each pointing at the first
+// window that overlaps it. The inlined fast path serves the RAM window of the last access (a copy of
+// its fields kept first in the object, so no table or Window is read): "subtract, compare, memcpy".
+// Another RAM window takes the out-of-line slow path once (one table load), which makes it the last
+// one. Devices and chunks that hold several windows (the SoC peripherals) always take the slow path.
 //
 // Each window carries an access latency in cycles for this view (1 = single-cycle, as the FC's own
 // TCDM). The latency beyond one cycle accumulates until the core's timing takes it
@@ -106,25 +107,23 @@ class AddressSpace {
   /// slow case a tail call, so that the fast one saves no registers.
   template <typename T>
   bool load_fast(uint32_t addr, T& v) {
-    const Window* w = chunks_[addr >> kChunkBits];
-    uint32_t off = addr - w->base;
-    if (uint64_t{off} + sizeof(T) > w->fast_size) [[unlikely]]
+    const uint32_t off = addr - mru_.base;
+    if (uint64_t{off} + sizeof(T) > mru_.fast_size) [[unlikely]]
       return false;
-    std::memcpy(&v, w->host + off, sizeof(T));
-    stall_ += w->extra_latency;
-    ++w->bank_counts[(off >> 2) & 15];
+    std::memcpy(&v, mru_.host + off, sizeof(T));
+    stall_ += mru_.extra_latency;
+    ++mru_.bank_counts[(off >> 2) & 15];
     return true;
   }
   template <typename T>
   bool store_fast(uint32_t addr, T value) {
-    const Window* w = chunks_[addr >> kChunkBits];
-    uint32_t off = addr - w->base;
-    if (uint64_t{off} + sizeof(T) > w->fast_size) [[unlikely]]
+    const uint32_t off = addr - mru_.base;
+    if (uint64_t{off} + sizeof(T) > mru_.fast_size) [[unlikely]]
       return false;
-    std::memcpy(w->host + off, &value, sizeof(T));
-    w->ram->note_store(w->ram_offset + off, sizeof(T));
-    stall_ += w->extra_latency;
-    ++w->bank_counts[(off >> 2) & 15];
+    std::memcpy(mru_.host + off, &value, sizeof(T));
+    mru_.ram->note_store(mru_.ram_offset + off, sizeof(T));
+    stall_ += mru_.extra_latency;
+    ++mru_.bank_counts[(off >> 2) & 15];
     return true;
   }
 
@@ -139,13 +138,29 @@ class AddressSpace {
   void slow_store(uint32_t addr, uint32_t value, unsigned size);
   uint32_t access(uint32_t addr, uint32_t value, unsigned size, bool write, bool count_latency);
 
+  /// The fast fields of the RAM window that served the last access (a one-entry cache in front of
+  /// the chunk table, first in the object): the inline paths serve an access to it without reading
+  /// the table or the Window. The slow path refills it; fast_size 0 (no window yet) serves nothing.
+  struct Mru {
+    uint32_t base = 0;
+    uint32_t fast_size = 0;
+    uint8_t* host = nullptr;
+    uint64_t* bank_counts = nullptr;
+    Ram* ram = nullptr;
+    uint32_t ram_offset = 0;
+    uint32_t extra_latency = 0;
+  };
+  /// Makes the window holding [addr, addr + size) the MRU one if the inline path may serve it there.
+  void remember(uint32_t addr, unsigned size);
+
+  Mru mru_;
+  uint32_t stall_ = 0;
   std::string name_;
   std::vector<std::unique_ptr<Window>> windows_;  ///< in the order they were mapped
   std::vector<Window*> by_base_;                  ///< the same windows, sorted by base
   std::array<const Window*, kChunks> chunks_{};
   Window unmapped_;  ///< sentinel: host == nullptr, device == nullptr
   Initiator who_;
-  uint32_t stall_ = 0;
 };
 
 }  // namespace gap8::memory

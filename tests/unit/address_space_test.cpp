@@ -78,6 +78,44 @@ TEST(AddressSpace, AliasesShareStorage) {
   EXPECT_EQ(as.load<uint8_t>(0x00003FFF), 0x77u);
 }
 
+TEST(AddressSpace, EachAccessIsCountedInItsOwnWindowWhicheverWindowWasLast) {
+  // The inline path serves the window of the last access; switching windows (RAM with and without
+  // bank counters, a slower RAM, a RAM sharing its chunk with a device, the device) must leave the
+  // latency, the bank counts and the data of each access as they would be on their own.
+  Ram fast("fast", 0x100), slow("slow", 0x100), shared("shared", 0x100);
+  RecordingDevice dev;
+  uint64_t banks[16] = {};
+  AddressSpace as("mru");
+  as.map_ram(0x10000000, 0x100, fast, 0, 1, "fast", banks);
+  as.map_ram(0x1C000000, 0x100, slow, 0, 4, "slow");
+  as.map_device(0x1A100000, 0x100, dev, 2, "dev");
+  as.map_ram(0x1A100100, 0x100, shared, 0, 3, "shared");  // the second window of its chunk
+  as.store<uint32_t>(0x10000004, 0x11111111);              // bank 1
+  as.store<uint32_t>(0x1C000008, 0x22222222);
+  EXPECT_EQ(as.take_stall_cycles(), 3u);
+  as.store<uint32_t>(0x10000008, 0x33333333);  // bank 2
+  EXPECT_EQ(as.take_stall_cycles(), 0u);
+  EXPECT_EQ(as.load<uint32_t>(0x1C000008), 0x22222222u);
+  EXPECT_EQ(as.load<uint32_t>(0x1C000008), 0x22222222u);
+  EXPECT_EQ(as.take_stall_cycles(), 6u);
+  as.store<uint32_t>(0x1A100104, 0x44444444);
+  EXPECT_EQ(as.load<uint32_t>(0x1A100104), 0x44444444u);
+  EXPECT_EQ(as.take_stall_cycles(), 4u);
+  EXPECT_EQ(as.load<uint32_t>(0x1A100010), 0xA0000010u);
+  EXPECT_EQ(as.take_stall_cycles(), 1u);
+  EXPECT_EQ(as.load<uint32_t>(0x10000004), 0x11111111u);  // bank 1 again
+  EXPECT_EQ(as.load<uint8_t>(0x1C00000B), 0x22u);
+  EXPECT_EQ(as.take_stall_cycles(), 3u);
+  EXPECT_EQ(banks[1], 2u);
+  EXPECT_EQ(banks[2], 1u);
+  EXPECT_EQ(dev.log.size(), 1u);
+  uint32_t word = 0;
+  std::memcpy(&word, slow.data() + 8, 4);
+  EXPECT_EQ(word, 0x22222222u);
+  // An access that straddles the end of the last window is split as ever (the rest is unmapped).
+  EXPECT_THROW(as.load<uint32_t>(0x1C0000FE), UnmappedAccess);
+}
+
 TEST(AddressSpace, OverlappingWindowsAreRejected) {
   Ram r("R", 0x10000);
   RecordingDevice dev;
