@@ -288,10 +288,9 @@ uint32_t Core::undo_blocked(uint32_t pc, uint32_t cost) {
 }
 
 template <bool kTrace>
-[[gnu::always_inline]] inline uint32_t Core::step_inline(const isa::DecodedInsn& d) {
+[[gnu::always_inline]] inline uint32_t Core::step_inline(const isa::DecodedInsn& d, uint32_t pc) {
   isa::Hart& h = hart_;
   const TimingParams& t = timing_;
-  const uint32_t pc = h.pc;
   uint32_t cost = 1;
   if (const uint32_t line = pc >> icache_shift_; line != icache_line_) [[unlikely]] {
     icache_line_ = line;  // without an icache the shift is 31: one "line" for every GAP8 address
@@ -372,8 +371,11 @@ template <bool kTrace>
 
 template <bool kTrace, bool kStopAtMemory>
 void Core::loop() {
+  // The PC goes from one instruction to the next in a register: read back from the hart, it would
+  // wait for its own store every instruction.
+  uint32_t pc = hart_.pc;
   while (hart_.cycle < until_) {
-    const isa::DecodedInsn& d = fetch_fast(hart_.pc);
+    const isa::DecodedInsn& d = fetch_fast(pc);
     if constexpr (kStopAtMemory) {
       if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
         at_access_ = true;
@@ -381,7 +383,8 @@ void Core::loop() {
         return;
       }
     }
-    step_inline<kTrace>(d);
+    step_inline<kTrace>(d, pc);
+    pc = hart_.pc;
   }
 }
 
@@ -421,8 +424,9 @@ bool Core::guarded(F&& body) {
 uint32_t Core::step() {
   uint32_t cycles = 1;
   guarded([&] {
-    const isa::DecodedInsn& d = fetch_fast(hart_.pc);
-    cycles = observer_ != nullptr ? step_inline<true>(d) : step_inline<false>(d);
+    const uint32_t pc = hart_.pc;
+    const isa::DecodedInsn& d = fetch_fast(pc);
+    cycles = observer_ != nullptr ? step_inline<true>(d, pc) : step_inline<false>(d, pc);
   });
   return cycles;
 }

@@ -177,7 +177,7 @@ class Core {
   template <bool kTrace, bool kStopAtMemory>
   void loop();
   template <bool kTrace>
-  uint32_t step_inline(const isa::DecodedInsn& d);
+  uint32_t step_inline(const isa::DecodedInsn& d, uint32_t pc);  ///< pc: hart().pc, from a register
   void handle_illegal_csr(const isa::IllegalCsr& e);
   uint64_t run_to_access_general(uint64_t until, uint64_t access_limit);
   template <typename F>
