@@ -325,23 +325,36 @@ uint64_t Cluster::run_until(uint64_t until) {
     //     requests, arbitrate (losers retry next cycle), commit in core order. A winner's commit
     //     is a run alone that executes its access (issued this cycle, before now + 1) and stops in
     //     front of its next one, which issues in a later cycle.
-    uint32_t requested = 0;
+    //     The common cycle, cores alone in different banks, is granted without posting.
+    uint32_t requested = 0, banks = 0;
+    bool same_bank = false;
     for (uint32_t r = tied; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));
       uint32_t addr = core_ptrs_[c]->pending_access_addr();
       if (addr - kTcdmBase < kTcdmSize || addr - kTcdmAlias < kTcdmSize) {
-        xbar_.post(c, TcdmInterconnect::bank_of(addr));
+        const unsigned b = TcdmInterconnect::bank_of(addr);
+        bank_of_core_[c] = static_cast<uint8_t>(b);
+        same_bank |= (banks >> b) & 1u;
+        banks |= 1u << b;
         requested |= 1u << c;
       }
     }
-    uint32_t dma_posted = dma_at == first ? dma_.post(now_, xbar_, n) : 0;
+    const uint32_t dma_posted = dma_at == first ? dma_.post(now_, xbar_, n) : 0;
     const bool ext_here = ext_at == first;
-    if (ext_here) xbar_.post(ext_id_, ext_.bank);
     const bool others = dma_posted != 0 || ext_here;  // requesters besides the cores
-    uint32_t losers = ((requested & (requested - 1)) != 0 || (requested != 0 && others) ||
-                       (ext_here && dma_posted != 0))
-                          ? xbar_.arbitrate()
-                          : (xbar_.clear(), 0u);
+    uint32_t losers = 0;
+    if (!others && !same_bank) {
+      if ((requested & (requested - 1)) != 0) xbar_.grant_distinct(requested, bank_of_core_);  // else: not arbitrated
+    } else {
+      for (uint32_t r = requested; r != 0; r &= r - 1) {
+        const unsigned c = static_cast<unsigned>(std::countr_zero(r));
+        xbar_.post(c, bank_of_core_[c]);
+      }
+      if (ext_here) xbar_.post(ext_id_, ext_.bank);
+      losers = ((requested & (requested - 1)) != 0 || (requested != 0 && others) || (ext_here && dma_posted != 0))
+                   ? xbar_.arbitrate()
+                   : (xbar_.clear(), 0u);
+    }
     if (dma_at == first) dma_.commit(now_, dma_posted, losers >> n);
     const bool granted = ext_here && external_won(losers);
     if (!commit_group(tied, losers, first, until) || granted) return now_;  // (a stop in the group: the grant stands)

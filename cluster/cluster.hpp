@@ -284,6 +284,7 @@ class Cluster {
     }
   };
   Calendar cal_;
+  std::array<uint8_t, TcdmInterconnect::kMaxRequesters> bank_of_core_{};  ///< 3b: each tied core's bank
   uint32_t need_ = 0;  ///< running cores not at an access (step 1 runs them), during run_until
   /// Puts core c where its state says after a run: in the calendar (at an access), in need_ (running
   /// otherwise) or nowhere (asleep, halted, off).

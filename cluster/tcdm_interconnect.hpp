@@ -35,6 +35,17 @@ class TcdmInterconnect {
   /// Phases 2-3: grants one requester per requested bank; returns the mask of requesters that lost
   /// (they must retry next cycle). Clears the posted requests.
   uint32_t arbitrate();
+  /// Phases 1-3 in one for requesters that all want different banks (bank_of_requester[r] for each
+  /// r in `requesters`; nothing posted): each is granted. Exactly post() of each, then arbitrate().
+  void grant_distinct(uint32_t requesters, const std::array<uint8_t, kMaxRequesters>& bank_of_requester) {
+    for (uint32_t r = requesters; r != 0; r &= r - 1) {
+      const unsigned q = static_cast<unsigned>(__builtin_ctz(r));
+      const unsigned b = bank_of_requester[q];
+      next_priority_[b] = static_cast<uint8_t>(q + 1);
+      ++banks_[b].accesses;
+      ++requesters_[q].accesses;
+    }
+  }
   /// Drops the posted requests without arbitrating (a cycle with a single requester).
   void clear() {
     for (uint32_t b = busy_banks_; b != 0; b &= b - 1) requests_[static_cast<unsigned>(__builtin_ctz(b))] = 0;

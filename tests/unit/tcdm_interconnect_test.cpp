@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,6 +62,39 @@ TEST(TcdmInterconnect, DistinctBanksAreAllGrantedInOneCycle) {
   EXPECT_EQ(run(x, script), (std::vector<std::string>{"0:0@0", "0:1@1", "0:2@2", "0:3@15"}));
   EXPECT_EQ(x.bank_stats(0).conflicts, 0u);
   EXPECT_EQ(x.requester_stats(3).accesses, 1u);
+}
+
+TEST(TcdmInterconnect, GrantDistinctIsPostThenArbitrate) {
+  // Two interconnects see the same cycles of distinct-bank requests, one through post() and
+  // arbitrate(), the other through grant_distinct(); then the same conflicting cycles, whose grants
+  // show the round-robin pointers. Counters and grants must agree.
+  TcdmInterconnect a(8), b(8);
+  const std::vector<std::vector<Request>> distinct = {{{0, 3}, {5, 7}, {6, 0}}, {{1, 3}, {2, 4}}, {{7, 7}, {4, 3}, {3, 12}}};
+  for (const auto& cycle : distinct) {
+    std::array<uint8_t, TcdmInterconnect::kMaxRequesters> banks{};
+    uint32_t requesters = 0;
+    for (const Request& r : cycle) {
+      a.post(r.requester, r.bank);
+      banks[r.requester] = static_cast<uint8_t>(r.bank);
+      requesters |= 1u << r.requester;
+    }
+    EXPECT_EQ(a.arbitrate(), 0u);
+    b.grant_distinct(requesters, banks);
+  }
+  const std::vector<std::vector<Request>> conflicts = {{{0, 3}, {2, 3}, {5, 3}, {6, 7}, {3, 7}, {1, 0}, {7, 0}}};
+  const auto log = run(a, conflicts);
+  EXPECT_EQ(run(b, conflicts), log);
+  EXPECT_EQ(log.front(), "0:7@0");  // bank 0 last granted 6
+  for (unsigned bank = 0; bank < TcdmInterconnect::kBanks; ++bank) {
+    EXPECT_EQ(a.bank_stats(bank).accesses, b.bank_stats(bank).accesses) << bank;
+    EXPECT_EQ(a.bank_stats(bank).conflicts, b.bank_stats(bank).conflicts) << bank;
+  }
+  for (unsigned q = 0; q < 8; ++q) {
+    EXPECT_EQ(a.requester_stats(q).accesses, b.requester_stats(q).accesses) << q;
+    EXPECT_EQ(a.requester_stats(q).conflicts, b.requester_stats(q).conflicts) << q;
+  }
+  EXPECT_EQ(log[1], "0:5@3");  // bank 3 last granted 4
+  EXPECT_EQ(log[2], "0:3@7");  // bank 7 last granted 7: the pointer wraps
 }
 
 TEST(TcdmInterconnect, OneBankServesOnePerCycleRoundRobin) {
