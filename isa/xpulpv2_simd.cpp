@@ -122,44 +122,39 @@ struct AddDiv {
   }
 };
 
-/// The sum of the lanes' signed products, modulo 2^32. On SSE2 hosts one pmaddwd multiplies and
-/// pairs the 16-bit lanes (bytes are sign-extended to 16 bits first): exact modulo 2^32, since each
-/// product fits 32 bits and only the pair sum -32768 * -32768 * 2 wraps, to the same word. These are
-/// the convolutions' inner loops (pv.sdotsp.b).
-template <unsigned W>
-uint32_t signed_dot(uint32_t x, uint32_t y) {
+/// The sum of the lanes' products (S1/S2: x's / y's lanes signed), modulo 2^32. On SSE2 hosts one
+/// pmaddwd multiplies 16-bit lanes and sums them in pairs, for bytes sign- or zero-extended to 16
+/// bits and for signed halfwords: exact modulo 2^32, since each product fits 32 bits and only the
+/// pair sum -32768 * -32768 * 2 wraps, to the same word. (Unsigned halfwords do not fit a signed 16-bit
+/// lane: they take the generic loop.) These are the convolutions' inner loops (pv.sdotusp.b).
+template <bool S1, bool S2, unsigned W>
+uint32_t lane_dot(uint32_t x, uint32_t y) {
 #if defined(__SSE2__)
-  __m128i a = _mm_cvtsi32_si128(static_cast<int>(x)), b = _mm_cvtsi32_si128(static_cast<int>(y));
-  if constexpr (W == 8) {
-    a = _mm_srai_epi16(_mm_unpacklo_epi8(a, a), 8);
-    b = _mm_srai_epi16(_mm_unpacklo_epi8(b, b), 8);
-    const __m128i m = _mm_madd_epi16(a, b);
+  if constexpr (W == 8 || (S1 && S2)) {
+    auto widen = [](uint32_t v, bool is_signed) {
+      const __m128i r = _mm_cvtsi32_si128(static_cast<int>(v));
+      if (W == 16) return r;
+      return is_signed ? _mm_srai_epi16(_mm_unpacklo_epi8(r, r), 8) : _mm_unpacklo_epi8(r, _mm_setzero_si128());
+    };
+    const __m128i m = _mm_madd_epi16(widen(x, S1), widen(y, S2));
+    if constexpr (W == 16) return static_cast<uint32_t>(_mm_cvtsi128_si32(m));
     return static_cast<uint32_t>(_mm_cvtsi128_si32(_mm_add_epi32(m, _mm_shuffle_epi32(m, 1))));
-  } else {
-    return static_cast<uint32_t>(_mm_cvtsi128_si32(_mm_madd_epi16(a, b)));
   }
-#else
-  uint32_t sum = 0;
-  for (unsigned i = 0; i < kLanes<W>; ++i) sum += static_cast<uint32_t>(slane<W>(x, i) * slane<W>(y, i));
-  return sum;
 #endif
+  uint32_t sum = 0;
+  for (unsigned i = 0; i < kLanes<W>; ++i) {
+    int64_t p = int64_t{S1 ? slane<W>(x, i) : static_cast<int32_t>(lane<W>(x, i))} *
+                int64_t{S2 ? slane<W>(y, i) : static_cast<int32_t>(lane<W>(y, i))};
+    sum += static_cast<uint32_t>(p);
+  }
+  return sum;
 }
 
 /// Dot products: S1/S2 say whether rs1's / op2's lanes are signed; Acc adds rD.
 template <bool S1, bool S2, bool Acc, unsigned W, Src S>
 void dot(H& h, const D& d) {
   const uint32_t x = h.x[d.rs1], y = operand2<W, S>(h, d);
-  uint32_t sum = Acc ? h.x[d.rd] : 0;
-  if constexpr (S1 && S2) {
-    sum += signed_dot<W>(x, y);
-  } else {
-    for (unsigned i = 0; i < kLanes<W>; ++i) {
-      int64_t p = int64_t{S1 ? slane<W>(x, i) : static_cast<int32_t>(lane<W>(x, i))} *
-                  int64_t{S2 ? slane<W>(y, i) : static_cast<int32_t>(lane<W>(y, i))};
-      sum += static_cast<uint32_t>(p);
-    }
-  }
-  h.x[d.rd] = sum;
+  h.x[d.rd] = (Acc ? h.x[d.rd] : 0) + lane_dot<S1, S2, W>(x, y);
 }
 
 /// Complex multiply, Q15 (re in [15:0], im in [31:16]), shifted by Sh.
