@@ -22,10 +22,10 @@ uint32_t Hart::csr_read(uint32_t csr) {
     case 0x342: return mcause;
     case 0x343: return mtval;
     case 0x344: return mip;  // the event unit's pending IRQ lines (sim/core: set_irq_lines)
-    case 0xB00: case 0xC00: return static_cast<uint32_t>(cycle);
-    case 0xB80: case 0xC80: return static_cast<uint32_t>(cycle >> 32);
-    case 0xB02: case 0xC02: return static_cast<uint32_t>(instret);
-    case 0xB82: case 0xC82: return static_cast<uint32_t>(instret >> 32);
+    case 0xB00: case 0xC00: return static_cast<uint32_t>(cycle + mcycle_offset);
+    case 0xB80: case 0xC80: return static_cast<uint32_t>((cycle + mcycle_offset) >> 32);
+    case 0xB02: case 0xC02: return static_cast<uint32_t>(instret + minstret_offset);
+    case 0xB82: case 0xC82: return static_cast<uint32_t>((instret + minstret_offset) >> 32);
     case 0xF11: return 0;  // mvendorid: not implemented
     case 0xF12: return 0;  // marchid
     case 0xF13: return 0;  // mimpid
@@ -45,6 +45,11 @@ uint32_t Hart::csr_read(uint32_t csr) {
   throw IllegalCsr{csr};
 }
 
+namespace {
+uint64_t set_low(uint64_t v, uint32_t low) { return (v & ~0xFFFFFFFFull) | low; }
+uint64_t set_high(uint64_t v, uint32_t high) { return (v & 0xFFFFFFFFull) | (uint64_t{high} << 32); }
+}  // namespace
+
 void Hart::csr_write(uint32_t csr, uint32_t value) {
   switch (csr) {
     case 0x300: mstatus = value & kMstatusWritable; return;
@@ -56,10 +61,10 @@ void Hart::csr_write(uint32_t csr, uint32_t value) {
     case 0x342: mcause = value; return;
     case 0x343: mtval = value; return;
     case 0x344: return;
-    case 0xB00: cycle = (cycle & ~0xFFFFFFFFull) | value; return;
-    case 0xB80: cycle = (cycle & 0xFFFFFFFFull) | (uint64_t{value} << 32); return;
-    case 0xB02: instret = (instret & ~0xFFFFFFFFull) | value; return;
-    case 0xB82: instret = (instret & 0xFFFFFFFFull) | (uint64_t{value} << 32); return;
+    case 0xB00: mcycle_offset = set_low(cycle + mcycle_offset, value) - cycle; return;
+    case 0xB80: mcycle_offset = set_high(cycle + mcycle_offset, value) - cycle; return;
+    case 0xB02: minstret_offset = set_low(instret + minstret_offset, value) - instret; return;
+    case 0xB82: minstret_offset = set_high(instret + minstret_offset, value) - instret; return;
     case 0x7B0: hwloop[0].start = value; return;
     case 0x7B1: hwloop[0].end = value; return;
     case 0x7B2: hwloop[0].count = value; hwloop_armed = hwloop[0].count || hwloop[1].count; return;

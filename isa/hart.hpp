@@ -72,9 +72,13 @@ class Hart {
   uint32_t mip = 0;     ///< the event unit's IRQ lines to this core (buffer & IRQ mask), read-only
   uint32_t hartid = 0;  ///< mhartid: {cluster id at bits 10:5, core id at 3:0}
 
-  /// mcycle/minstret: kept by the core's timing loop, visible through the CSRs.
+  /// The core's clock and its count of retired instructions, kept by the core's timing loop.
   uint64_t cycle = 0;
   uint64_t instret = 0;
+  /// mcycle = cycle + mcycle_offset, minstret = instret + minstret_offset (modulo 2^64): a CSR write
+  /// moves the offset, never the core's clock or its count.
+  uint64_t mcycle_offset = 0;
+  uint64_t minstret_offset = 0;
 
   /// pv.vitop.max/sel hidden flags (Xgap8): bit 0 = vf0 (lane 1), bit 1 = vf1 (lane 0).
   uint8_t vitop_flags = 0;

@@ -42,7 +42,6 @@ void Core::take_refund(const isa::DecodedInsn& d) {
   view_.take_stall_cycles();
   --hart_.cycle;
   --hart_.instret;
-  --stats_.instructions;
   stats_.compressed -= d.len == 2;
 }
 
@@ -356,7 +355,6 @@ template <bool kTrace>
       next = h.npc;
     }
   }
-  ++stats_.instructions;
   stats_.compressed += d.rvc;
   stats_.mac_insns += d.mac;
   ++h.instret;
@@ -396,7 +394,7 @@ void Core::handle_illegal_csr(const isa::IllegalCsr& e) {
                       d.raw, decoder_.disassemble(d, hart_.pc), e.csr));
   hart_.take_exception(isa::cause::kIllegalInstruction, isa::vector::kIllegal, d.raw);
   ++hart_.cycle;
-  ++stats_.instructions;
+  ++illegal_csrs_;
   hart_.pc = hart_.npc;
 }
 

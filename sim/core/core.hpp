@@ -67,7 +67,11 @@ class Core {
   const std::string& name() const { return name_; }
   isa::Hart& hart() { return hart_; }
   const isa::Hart& hart() const { return hart_; }
-  const CoreStats& stats() const { return stats_; }
+  /// (`instructions` is derived: the hart's retired count plus the trapped illegal CSR accesses.)
+  const CoreStats& stats() const {
+    stats_.instructions = hart_.instret + illegal_csrs_;
+    return stats_;
+  }
   PerfCounters& perf_counters() { return *perf_; }
   CoreState state() const { return state_; }
   uint64_t cycle() const { return hart_.cycle; }
@@ -202,7 +206,8 @@ class Core {
   memory::AddressSpace& view_;
   const isa::Decoder& decoder_;
   const TimingParams& timing_;
-  CoreStats stats_;
+  mutable CoreStats stats_;  ///< all but `instructions`, which stats() fills in
+  uint64_t illegal_csrs_ = 0;  ///< trapped CSR accesses: issued and counted as instructions, not retired
   std::unique_ptr<PerfCounters> perf_;
   CoreState state_ = CoreState::kOff;
   RetireObserver* observer_ = nullptr;

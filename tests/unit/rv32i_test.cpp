@@ -459,6 +459,23 @@ TEST(Rv32iCsr, McycleIsWritable) {
   EXPECT_EQ(h.x(5), 1001u);
 }
 
+TEST(Rv32iCsr, WritingTheCountersMovesNeitherTheClockNorTheCounts) {
+  // mcycle/minstret are views of the core's clock and count: a program that zeroes them must not
+  // send its core back in time (the scheduler orders cores by their clocks) or undo its statistics.
+  CoreHarness h;
+  h.set(1, 0);
+  h.set(2, 7);
+  h.program({rv::kNop, rv::kNop, rv::csrrw(0, kMcycle, 1), rv::csrrw(0, 0xB80, 2), rv::csrrw(0, kMinstret, 1),
+             rv::csrrs(5, kMcycle, 0), rv::csrrs(6, 0xB80, 0), rv::csrrs(7, kMinstret, 0), rv::kEbreak});
+  h.run();
+  EXPECT_EQ(h.x(5), 3u);  // written 0 three one-cycle instructions before
+  EXPECT_EQ(h.x(6), 7u);
+  EXPECT_EQ(h.x(7), 3u);  // written 0, then the write itself and two reads retired
+  EXPECT_EQ(h.stats().instructions, 9u);
+  EXPECT_EQ(h.stats().cycles(), h.core().cycle());
+  EXPECT_GE(h.core().cycle(), 9u);
+}
+
 TEST(Rv32iCsr, MisaIsRv32ImcxAndIgnoresWrites) {
   CoreHarness h;
   h.set(1, 0);
