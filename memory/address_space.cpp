@@ -155,7 +155,8 @@ void AddressSpace::remember(uint32_t addr, unsigned size) {
   const Window* w = chunks_[addr >> kChunkBits];
   const uint32_t off = addr - w->base;
   if (uint64_t{off} + size > w->fast_size) return;  // a device, a timed port, unmapped, another window
-  mru_ = {w->base, w->fast_size, w->host, w->bank_counts, w->ram, w->ram_offset, w->extra_latency};
+  auto end = [&](uint32_t n) { return w->fast_size >= n ? w->fast_size - n + 1 : 0; };
+  mru_ = {w->base, {end(1), end(2), end(4)}, w->host, w->bank_counts, w->ram, w->ram_offset, w->extra_latency};
 }
 
 // The slow paths: the access itself (access() counts and moves the data as the inline path does),

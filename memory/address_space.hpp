@@ -108,7 +108,7 @@ class AddressSpace {
   template <typename T>
   bool load_fast(uint32_t addr, T& v) {
     const uint32_t off = addr - mru_.base;
-    if (uint64_t{off} + sizeof(T) > mru_.fast_size) [[unlikely]]
+    if (off >= mru_.limit<T>()) [[unlikely]]
       return false;
     std::memcpy(&v, mru_.host + off, sizeof(T));
     stall_ += mru_.extra_latency;
@@ -118,7 +118,7 @@ class AddressSpace {
   template <typename T>
   bool store_fast(uint32_t addr, T value) {
     const uint32_t off = addr - mru_.base;
-    if (uint64_t{off} + sizeof(T) > mru_.fast_size) [[unlikely]]
+    if (off >= mru_.limit<T>()) [[unlikely]]
       return false;
     std::memcpy(mru_.host + off, &value, sizeof(T));
     mru_.ram->note_store(mru_.ram_offset + off, sizeof(T));
@@ -143,7 +143,14 @@ class AddressSpace {
   /// the table or the Window. The slow path refills it; fast_size 0 (no window yet) serves nothing.
   struct Mru {
     uint32_t base = 0;
-    uint32_t fast_size = 0;
+    /// An access of N bytes at offset off is served when off < end[N / 2]: end = fast_size - N + 1,
+    /// so that the test needs no 64-bit sum (0 where the window is smaller than N).
+    uint32_t end[3] = {};
+    template <typename T>
+    uint32_t limit() const {
+      static_assert(sizeof(T) == 1 || sizeof(T) == 2 || sizeof(T) == 4);
+      return end[sizeof(T) / 2];
+    }
     uint8_t* host = nullptr;
     uint64_t* bank_counts = nullptr;
     Ram* ram = nullptr;
