@@ -242,18 +242,18 @@ void Core::hwloop_step(uint32_t pc) {
   h.hwloop_armed = h.hwloop[0].count != 0 || h.hwloop[1].count != 0;
 }
 
-// The instruction cache's lookup of a new line (the stall cycles): a line this core hit before is
-// looked up again through its memo while the cache has not changed since.
-[[gnu::always_inline]] inline uint32_t Core::icache_lookup(uint32_t pc, uint32_t line, uint64_t now) {
+// The instruction cache's lookup of a new line: a line this core hit before is looked up again
+// through its memo while the cache has not changed since (true); else the full lookup is due.
+[[gnu::always_inline]] inline bool Core::icache_hit_again(uint32_t line, uint64_t now) {
   memory::ICache& ic = *icache_;
   const IcacheMemo& m = memo_[line % kMemoLines];
-  if (m.line == line && ic.generation() == memo_gen_) [[likely]] {
-    ic.hit_again(m.age, now);
-    return 0;
-  }
-  return icache_lookup_slow(pc, line, now);
+  if (m.line != line || ic.generation() != memo_gen_) [[unlikely]]
+    return false;
+  ic.hit_again(m.age, now);
+  return true;
 }
 
+// The full lookup: its stall cycles, counted as icache stalls.
 uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
   memory::ICache& ic = *icache_;
   const uint32_t stall = ic.fetch(pc, now);
@@ -262,6 +262,7 @@ uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
     for (IcacheMemo& m : memo_) m.line = ~0u;
   }
   if (uint64_t* age = ic.last_hit()) memo_[line % kMemoLines] = {line, age};
+  stats_.imiss += stall;
   return stall;
 }
 
@@ -293,11 +294,7 @@ template <bool kTrace>
   uint32_t cost = 1;
   if (const uint32_t line = pc >> icache_shift_; line != icache_line_) [[unlikely]] {
     icache_line_ = line;  // without an icache the shift is 31: one "line" for every GAP8 address
-    if (icache_ != nullptr) {
-      uint32_t s = icache_lookup(pc, line, h.cycle);
-      cost += s;
-      stats_.imiss += s;
-    }
+    if (icache_ != nullptr && !icache_hit_again(line, h.cycle)) cost += icache_lookup_slow(pc, line, h.cycle);
   }
   if (const uint32_t hit = d.touches & hazard_mask_) [[unlikely]] {
     if (hit & ~kRedirectBit) {
