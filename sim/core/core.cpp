@@ -106,7 +106,6 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
 // counts of loads, stores and external accesses; a load's rd feeds the next load-use check.
 [[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
   const isa::Hart& h = hart_;
-  uint32_t extra = 0;
   if (is_load) {
     ++stats_.loads;
     load_rd_mask_ = d.rd_written;
@@ -115,13 +114,19 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   } else {
     ++stats_.stores;
   }
-  if (((h.mem_addr & 3) + h.mem_size) > 4) [[unlikely]] {
-    extra += timing_.misaligned_penalty;
-    stats_.misaligned += timing_.misaligned_penalty;
-  }
-  uint32_t mem = view_.take_stall_cycles();
+  const uint32_t mem = view_.take_stall_cycles();
+  const bool misaligned = ((h.mem_addr & 3) + h.mem_size) > 4;
+  if (mem != 0 || misaligned) [[unlikely]]
+    return slow_access_cost(is_load, mem, misaligned);
+  return 0;
+}
+
+// The uncommon part of data_access_cost: memory latency beyond a cycle, a misaligned access.
+uint32_t Core::slow_access_cost(bool is_load, uint32_t mem, bool misaligned) {
   if (mem != 0) count_external(is_load, mem);
-  return extra + mem;
+  if (!misaligned) return mem;
+  stats_.misaligned += timing_.misaligned_penalty;
+  return mem + timing_.misaligned_penalty;
 }
 
 // A conditional branch's cycles beyond its issue cycle (the taken penalty) and its counts.
