@@ -151,6 +151,8 @@ void Cluster::check_halted(sim::Core& core) {
 }
 
 // Runs core c alone (see run_until) and records whether it stopped in front of a data access.
+// kAtAccess: the core starts in front of one (in the calendar, in at_access_, not in need_).
+template <bool kAtAccess>
 [[gnu::always_inline]] inline void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
   sim::Core& core = *core_ptrs_[c];
   current_ = &core;
@@ -158,8 +160,10 @@ void Cluster::check_halted(sim::Core& core) {
   current_ = nullptr;
   const uint32_t bit = 1u << c;
   if (at != sim::Core::kNotAtAccess) [[likely]] {  // running, in front of an access: settle(c) in short
-    at_access_ |= bit;
-    need_ &= ~bit;
+    if constexpr (!kAtAccess) {
+      at_access_ |= bit;
+      need_ &= ~bit;
+    }
     cal_.move(c, at, now_);
     return;
   }
@@ -194,7 +198,7 @@ void Cluster::check_halted(sim::Core& core) {
       cal_.move(c, core.cycle(), now_);
       continue;
     }
-    run_alone(c, until, first + 1);
+    run_alone<true>(c, until, first + 1);
     if (stop_) [[unlikely]] {
       if (!debug_stop_ || plain_stop_) return false;
       resume_.kind = Resume::kGroup;
@@ -223,7 +227,7 @@ uint64_t Cluster::run_until(uint64_t until) {
   const Resume r = resume_;
   resume_.kind = Resume::kNone;
   if (r.kind != Resume::kNone && r.core_goes_on) {
-    run_alone(r.core, until, r.limit);  // the interrupted lone run goes on
+    run_alone<false>(r.core, until, r.limit);  // the interrupted lone run goes on
     if (stop_) {
       if (debug_stop_ && !plain_stop_) {
         resume_ = r;
@@ -247,7 +251,7 @@ uint64_t Cluster::run_until(uint64_t until) {
       }
       if (core.cycle() < now_) core.sleep_until(now_);  // woken for a cycle already under way
       if (core.cycle() < until) {
-        run_alone(c, until, 0);
+        run_alone<false>(c, until, 0);
         if (stop_) return now_;
       }
     }
@@ -309,7 +313,7 @@ uint64_t Cluster::run_until(uint64_t until) {
       //     cycle `second`, so it runs on, accesses included, until its next access at or after
       //     `second` (or until someone is woken, which may bring an earlier access).
       unsigned c = static_cast<unsigned>(std::countr_zero(tied));
-      run_alone(c, until, second);
+      run_alone<true>(c, until, second);
       if (stop_) {
         if (debug_stop_ && !plain_stop_) {
           resume_.kind = Resume::kLone;

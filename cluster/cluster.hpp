@@ -165,6 +165,7 @@ class Cluster {
 
  private:
   uint64_t external_now() const;
+  template <bool kAtAccess>
   void run_alone(unsigned c, uint64_t until, uint64_t access_limit);
   void check_halted(sim::Core& core);
   bool commit_group(uint32_t members, uint32_t losers, uint64_t first, uint64_t until);
