@@ -22,6 +22,32 @@ constexpr uint32_t st_rr(uint32_t size, uint32_t rs2, uint32_t rs1, uint32_t rs3
 constexpr uint32_t st_rrpi(uint32_t size, uint32_t rs2, uint32_t rs1, uint32_t rs3) { return r(0, rs2, rs1, 4 + size, rs3, 0x2b); }
 constexpr uint32_t elw(uint32_t rd, uint32_t rs1, int32_t imm) { return i(imm, rs1, 6, rd, 0x03); }
 
+TEST(XpulpMem, TheCoreStopsInFrontOfEachAccessWithItsAddress) {
+  // The cluster arbitrates an access by the address the core names where it stops in front of it
+  // (run_to_access, pending_access_addr): one load or store of each addressing mode, then a step
+  // past it to the next one. Post-increment forms name the old base; reg-reg stores take rs3.
+  CoreHarness h;
+  h.program({lw(5, 10, 12), ld_rr(kW, 6, 10, 11), ld_pi(kW, 7, 10, 4), st_rr(kB, 14, 12, 13),
+             st_rrpi(kH, 14, 12, 11), sw(14, 0, 0x40), kEbreak});
+  h.core().reset(CoreHarness::kBase);
+  h.set(10, D);
+  h.set(11, 0x40);
+  h.set(12, D + 0x100);
+  h.set(13, 0x24);
+  h.set(14, 0x5A);
+  const uint32_t want[] = {D + 12, D + 0x40, D, D + 0x124, D + 0x100, 0x40};
+  uint64_t limit = 0;
+  for (uint32_t addr : want) {
+    const uint64_t at = h.core().run_to_access(1000, limit);
+    ASSERT_NE(at, sim::Core::kNotAtAccess) << std::hex << addr;
+    EXPECT_EQ(at, h.core().cycle());
+    EXPECT_EQ(h.core().pending_access_addr(), addr);
+    limit = at + 1;  // this access runs; the run stops in front of the next one
+  }
+  EXPECT_EQ(h.x(10), D + 4);      // the post-increment load moved its base
+  EXPECT_EQ(h.x(12), D + 0x140);  // and so did the reg-reg post-increment store
+}
+
 TEST(XpulpMem, PostIncrementLoadsWithImmediate) {
   CoreHarness h;
   h.poke32(D, 0x8281F0FF);
