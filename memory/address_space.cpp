@@ -163,10 +163,12 @@ void AddressSpace::remember(uint32_t addr, unsigned size) {
 // after which an access to the same RAM window takes the inline path.
 uint32_t AddressSpace::slow_load(uint32_t addr, unsigned size) {
   remember(addr, size);
+  stall_ |= kSlowAccess;
   return access(addr, 0, size, false, true);
 }
 void AddressSpace::slow_store(uint32_t addr, uint32_t value, unsigned size) {
   remember(addr, size);
+  stall_ |= kSlowAccess;
   access(addr, value, size, true, true);
 }
 uint32_t AddressSpace::debug_read(uint32_t addr, unsigned size) {

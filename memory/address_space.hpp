@@ -5,8 +5,9 @@
 // holds a pointer to an AddressSpace, and the SoC builds one per kind of core.
 //
 // Lookup is not a search: the 4 GB space is cut into 4096 chunks of 1 MB, each pointing at the first
-// window that overlaps it. The inlined fast path serves the RAM window of the last access (a copy of
-// its fields kept first in the object, so no table or Window is read): "subtract, compare, memcpy".
+// window that overlaps it. The inlined fast path serves aligned accesses to the RAM window of the
+// last access (a copy of its fields kept first in the object, so no table or Window is read):
+// "subtract, compare, memcpy".
 // Another RAM window takes the out-of-line slow path once (one table load), which makes it the last
 // one. Devices and chunks that hold several windows (the SoC peripherals) always take the slow path.
 //
@@ -81,7 +82,12 @@ class AddressSpace {
   const Initiator& initiator() const { return who_; }
 
   /// Cycles beyond one that accesses since the last take_stall_cycles() cost.
-  uint32_t take_stall_cycles() {
+  uint32_t take_stall_cycles() { return take_access_record() & ~kSlowAccess; }
+  /// The same cycles, with kSlowAccess set if an access since took the slow path: only those can be
+  /// misaligned (the inline path serves aligned accesses alone), so a core tests one word when its
+  /// access cost nothing extra.
+  static constexpr uint32_t kSlowAccess = 0x80000000u;
+  uint32_t take_access_record() {
     uint32_t s = stall_;
     stall_ = 0;
     return s;
@@ -108,7 +114,7 @@ class AddressSpace {
   template <typename T>
   bool load_fast(uint32_t addr, T& v) {
     const uint32_t off = addr - mru_.base;
-    if (off >= mru_.limit<T>()) [[unlikely]]
+    if (off >= mru_.limit<T>() || misaligned<T>(addr)) [[unlikely]]
       return false;
     std::memcpy(&v, mru_.host + off, sizeof(T));
     stall_ += mru_.extra_latency;
@@ -118,7 +124,7 @@ class AddressSpace {
   template <typename T>
   bool store_fast(uint32_t addr, T value) {
     const uint32_t off = addr - mru_.base;
-    if (off >= mru_.limit<T>()) [[unlikely]]
+    if (off >= mru_.limit<T>() || misaligned<T>(addr)) [[unlikely]]
       return false;
     std::memcpy(mru_.host + off, &value, sizeof(T));
     mru_.ram->note_store(mru_.ram_offset + off, sizeof(T));
@@ -157,6 +163,12 @@ class AddressSpace {
     uint32_t ram_offset = 0;
     uint32_t extra_latency = 0;
   };
+  /// Whether an access of T at addr crosses a word boundary (two bus accesses on GAP8).
+  template <typename T>
+  static bool misaligned(uint32_t addr) {
+    if constexpr (sizeof(T) == 1) return false;
+    else return (addr & 3) + sizeof(T) > 4;
+  }
   /// Makes the window holding [addr, addr + size) the MRU one if the inline path may serve it there.
   void remember(uint32_t addr, unsigned size);
 

@@ -107,7 +107,6 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
 // Cycles a load or store adds beyond its issue cycle (misaligned split, memory latency), and the
 // counts of loads, stores and external accesses; a load's rd feeds the next load-use check.
 [[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
-  const isa::Hart& h = hart_;
   if (is_load) {
     ++stats_.loads;
     load_rd_mask_ = d.rd_written;
@@ -116,17 +115,19 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   } else {
     ++stats_.stores;
   }
-  const uint32_t mem = view_.take_stall_cycles();
-  const bool misaligned = ((h.mem_addr & 3) + h.mem_size) > 4;
-  if (mem != 0 || misaligned) [[unlikely]]
-    return slow_access_cost(is_load, mem, misaligned);
+  // Nothing extra (the common case) unless the access was slower than a cycle or took the memory's
+  // slow path, the only one that serves misaligned accesses.
+  if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]]
+    return slow_access_cost(is_load, record);
   return 0;
 }
 
 // The uncommon part of data_access_cost: memory latency beyond a cycle, a misaligned access.
-uint32_t Core::slow_access_cost(bool is_load, uint32_t mem, bool misaligned) {
+uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
+  const isa::Hart& h = hart_;
+  const uint32_t mem = record & ~memory::AddressSpace::kSlowAccess;
   if (mem != 0) count_external(is_load, mem);
-  if (!misaligned) return mem;
+  if ((record & memory::AddressSpace::kSlowAccess) == 0 || ((h.mem_addr & 3) + h.mem_size) <= 4) return mem;
   stats_.misaligned += timing_.misaligned_penalty;
   return mem + timing_.misaligned_penalty;
 }

@@ -194,7 +194,7 @@ class Core {
   uint32_t icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now);
   void count_external(bool is_load, uint32_t cycles);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
-  uint32_t slow_access_cost(bool is_load, uint32_t mem, bool misaligned);
+  uint32_t slow_access_cost(bool is_load, uint32_t record);
   uint32_t branch_cost();
   uint32_t undo_blocked(uint32_t pc, uint32_t cost);
   void take_refund(const isa::DecodedInsn& d);
