@@ -259,6 +259,9 @@ uint64_t Cluster::run_until(uint64_t until) {
     // `first`: the earliest access, `tied`: the cores there, `second`: the earliest one after it.
     uint64_t first = UINT64_MAX, second = UINT64_MAX;
     uint32_t tied = 0;
+    // The common round: only cores at accesses, all within the calendar's wheel, no DMA transfer
+    // and no FC request (then dma_at and ext_at below stay UINT64_MAX).
+    const bool cores_only = (need_ | cal_.far) == 0 && !ext_.pending && !dma_.busy();
     if (cal_.far == 0) [[likely]] {
       if (cal_.occupied != 0) {
         const unsigned base = static_cast<unsigned>(now_ % Calendar::kSlots);
@@ -279,35 +282,43 @@ uint64_t Cluster::run_until(uint64_t until) {
           second = std::min(second, cal_.at[c]);
       }
     }
-    const bool any = cal_.members != 0 || need_ != 0;
-    if (need_ != 0) first = std::min(first, until);  // their cycles are >= until: the same decisions
     // The DMA is one more requester: its next beat (or transfer end) is at `dma_at`; the FC's
     // request (cluster/tcdm_port.hpp), if one is waiting, at `ext_at`.
-    const uint64_t dma_at = dma_.busy() ? dma_.next_cycle(now_) : UINT64_MAX;
-    const uint64_t ext_at = ext_.pending ? std::max(ext_.cycle, now_) : UINT64_MAX;
-    if (!any && dma_at == UINT64_MAX && ext_at == UINT64_MAX) break;  // nothing to advance
-    if (std::min({first, dma_at, ext_at}) >= until) {
-      now_ = until;
-      break;
-    }
-    if (dma_at < std::min(first, ext_at)) {
-      // No core reaches a bank before `first`: the DMA runs alone until then (or until a transfer
-      // ends, whose event may wake a core).
-      now_ = dma_.run_alone(std::max(now_, dma_at), std::min({first, until, ext_at}));
-      continue;
-    }
-    if (ext_at < first) {
-      // The FC's request before any core's: it meets at most the DMA's beats of that cycle.
-      now_ = ext_at;
-      xbar_.post(ext_id_, ext_.bank);
-      const uint32_t dma_posted = dma_at == now_ ? dma_.post(now_, xbar_, n) : 0;
-      const uint32_t losers = dma_posted != 0 ? xbar_.arbitrate() : (xbar_.clear(), 0u);
-      if (dma_at == now_) dma_.commit(now_, dma_posted, losers >> n);
-      if (!external_won(losers)) continue;
-      return now_;
+    uint64_t dma_at = UINT64_MAX, ext_at = UINT64_MAX;
+    if (cores_only) [[likely]] {
+      if (first >= until) {  // (first is UINT64_MAX when the calendar is empty: nothing to advance)
+        if (cal_.members != 0) now_ = until;
+        break;
+      }
+    } else {
+      const bool any = cal_.members != 0 || need_ != 0;
+      if (need_ != 0) first = std::min(first, until);  // their cycles are >= until: the same decisions
+      if (dma_.busy()) dma_at = dma_.next_cycle(now_);
+      if (ext_.pending) ext_at = std::max(ext_.cycle, now_);
+      if (!any && dma_at == UINT64_MAX && ext_at == UINT64_MAX) break;  // nothing to advance
+      if (std::min({first, dma_at, ext_at}) >= until) {
+        now_ = until;
+        break;
+      }
+      if (dma_at < std::min(first, ext_at)) {
+        // No core reaches a bank before `first`: the DMA runs alone until then (or until a transfer
+        // ends, whose event may wake a core).
+        now_ = dma_.run_alone(std::max(now_, dma_at), std::min({first, until, ext_at}));
+        continue;
+      }
+      if (ext_at < first) {
+        // The FC's request before any core's: it meets at most the DMA's beats of that cycle.
+        now_ = ext_at;
+        xbar_.post(ext_id_, ext_.bank);
+        const uint32_t dma_posted = dma_at == now_ ? dma_.post(now_, xbar_, n) : 0;
+        const uint32_t losers = dma_posted != 0 ? xbar_.arbitrate() : (xbar_.clear(), 0u);
+        if (dma_at == now_) dma_.commit(now_, dma_posted, losers >> n);
+        if (!external_won(losers)) continue;
+        return now_;
+      }
+      second = std::min({second, dma_at, ext_at});
     }
     now_ = first;
-    second = std::min({second, dma_at, ext_at});
     if ((tied & (tied - 1)) == 0 && dma_at != first && ext_at != first) {
       // 3a. One core alone is earliest: no other access can meet its accesses in a bank until
       //     cycle `second`, so it runs on, accesses included, until its next access at or after
