@@ -164,7 +164,7 @@ template <bool kAtAccess>
       at_access_ |= bit;
       need_ &= ~bit;
     }
-    cal_.move(c, at, now_);
+    cal_.move<kAtAccess>(c, at, now_);  // (a core at an access is in the calendar)
     return;
   }
   at_access_ &= ~bit;

@@ -259,10 +259,13 @@ class Cluster {
       const unsigned s = static_cast<unsigned>(at[c] % kSlots);
       if ((slot[s] &= ~bit) == 0) occupied &= ~(uint64_t{1} << s);
     }
-    /// remove(c) then insert(c, t, now), in one pass.
+    /// remove(c) then insert(c, t, now), in one pass. kMember: c is known to be a member (it is
+    /// marked one again all the same, so that a wrong guess cannot lose it).
+    template <bool kMember = false>
     void move(unsigned c, uint64_t t, uint64_t now) {
       const uint32_t bit = 1u << c;
-      if (!(members & bit)) {
+      if (kMember) members |= bit;
+      if (!kMember && !(members & bit)) {
         members |= bit;
       } else if (far & bit) {
         far &= ~bit;
