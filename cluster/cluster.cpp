@@ -354,6 +354,11 @@ uint64_t Cluster::run_until(uint64_t until) {
         requested |= 1u << c;
       }
     }
+    if (cores_only && !same_bank) [[likely]] {  // the cores alone, in different banks: all granted
+      if ((requested & (requested - 1)) != 0) xbar_.grant_distinct(requested, bank_of_core_);  // else: not arbitrated
+      if (!commit_group(tied, 0, first, until)) return now_;
+      continue;
+    }
     const uint32_t dma_posted = dma_at == first ? dma_.post(now_, xbar_, n) : 0;
     const bool ext_here = ext_at == first;
     const bool others = dma_posted != 0 || ext_here;  // requesters besides the cores
