@@ -49,7 +49,7 @@ void Core::reset(uint32_t pc) {
   hart_.pc = pc;
   hart_.npc = pc;
   state_ = CoreState::kRunning;
-  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = 0;
+  hazard_mask_ = 0;
   prev_ = &kNoInsn;
 }
 
@@ -109,9 +109,7 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
 [[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
   if (is_load) {
     ++stats_.loads;
-    load_rd_mask_ = d.rd_written;
-    mul_rd_mask_ = 0;
-    hazard_mask_ = load_rd_mask_;
+    hazard_mask_ = d.rd_written | kLoadHazardBit;
   } else {
     ++stats_.stores;
   }
@@ -177,9 +175,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       break;
     }
     case TimingClass::kMul:
-      mul_rd_mask_ = t.mul_result_latency > 1 ? d.rd_written : 0;
-      load_rd_mask_ = 0;
-      hazard_mask_ = mul_rd_mask_;
+      hazard_mask_ = t.mul_result_latency > 1 ? d.rd_written : 0;
       break;
     case TimingClass::kMulH:
       extra += t.mulh_cycles - 1;
@@ -304,9 +300,10 @@ template <bool kTrace>
     icache_line_ = line;  // without an icache the shift is 31: one "line" for every GAP8 address
     if (icache_ != nullptr && !icache_hit_again(line, h.cycle)) cost += icache_lookup_slow(pc, line, h.cycle);
   }
-  if (const uint32_t hit = d.touches & hazard_mask_) [[unlikely]] {
+  const uint64_t hazards = hazard_mask_;
+  if (const uint32_t hit = d.touches & static_cast<uint32_t>(hazards)) [[unlikely]] {
     if (hit & ~kRedirectBit) {
-      const bool load_use = (d.touches & load_rd_mask_) != 0;
+      const bool load_use = (hazards & kLoadHazardBit) != 0;
       uint32_t s = load_use ? t.load_use_stall : t.mul_result_latency - 1;
       (load_use ? stats_.load_use : stats_.multicycle) += s;
       cost += s;
@@ -452,7 +449,7 @@ void Core::take_interrupt() {
   ++interrupts_;
   hart_.cycle += timing_.trap_entry_cycles;
   stats_.multicycle += timing_.trap_entry_cycles;
-  load_rd_mask_ = mul_rd_mask_ = hazard_mask_ = 0;
+  hazard_mask_ = 0;
   prev_ = &kNoInsn;
   icache_line_ = ~0u;
 }

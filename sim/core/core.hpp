@@ -245,13 +245,16 @@ class Core {
   uint32_t code_ram_offset_ = 0;
 
   // Pipeline state carried between instructions.
-  uint32_t load_rd_mask_ = 0;   ///< rd of a load in the previous instruction
-  uint32_t mul_rd_mask_ = 0;    ///< rd of a mul in the previous instruction
   /// Bit 0 of hazard_mask_ and of DecodedInsn::touches (x0's bit, never a register hazard): the
   /// previous instruction jumped to a 2-byte aligned target / this instruction is 4 bytes long. One
   /// test of touches & hazard_mask_ covers the load-use, mul and unaligned-target rules.
   static constexpr uint32_t kRedirectBit = 1;
-  uint32_t hazard_mask_ = 0;    ///< load_rd_mask_ | mul_rd_mask_ | kRedirectBit of the previous instruction
+  /// Above the 32 register bits: the previous instruction was a load (its rd's bit is a load-use
+  /// hazard, not a mul result's).
+  static constexpr uint64_t kLoadHazardBit = uint64_t{1} << 32;
+  /// The previous instruction's result register (a load's or a mul's rd bit, with kLoadHazardBit
+  /// for a load) | kRedirectBit.
+  uint64_t hazard_mask_ = 0;
   /// The previous instruction's slot (its `writes`: the jalr dependency rule). A slot's fields change
   /// only when it is decoded again, which only a fetch of that slot does: so they are those of the
   /// instruction that ran. kNoInsn (writes nothing) after a reset or an interrupt entry.
