@@ -1,8 +1,9 @@
 /*
  * cl_compute.c - the 8-core benchmark kernel for gap8sim-bench: every cluster core computes rows
- * of an int8 matrix product out of L1 with pv.sdotsp.b inside a hardware loop and post-increment
- * loads (the PULP-NN inner-loop shape), all cores reading the same weight matrix, so the TCDM banks
- * see real contention. Repeated REPS times; prints a checksum. Deterministic.
+ * of an int8 matrix product out of L1 with pv.sdotsp.b and post-increment loads (the PULP-NN inner
+ * loop, here a counted loop with a branch: the compiler emits no hardware loop), all cores reading
+ * the same weight matrix, so the TCDM banks see real contention. Repeated REPS times; prints a
+ * checksum. Deterministic.
  */
 #include <stdint.h>
 #include <stdio.h>
