@@ -87,6 +87,8 @@ bool Decoder::decode(uint32_t word, DecodedInsn& d) const {
       if (row.tags & tag::kPostInc) d.writes |= reg_bit(d.rs1);
       if ((row.tags & (tag::kLoad | tag::kStore)) && d.addr_mode == AddrMode::kNone)
         d.addr_mode = (row.tags & tag::kPostInc) ? AddrMode::kRs1 : AddrMode::kRs1Imm;
+      d.ea_imm = d.addr_mode == AddrMode::kRs1Imm ? d.imm : 0;
+      d.ea_reg = d.addr_mode == AddrMode::kRs1Rs2 ? d.rs2 : d.addr_mode == AddrMode::kRs1Rs3 ? d.rs3 : 0;
       d.touches = d.reads | d.writes;
       d.rvc = d.len == 2;
       d.mac = (row.tags & tag::kMac) != 0;

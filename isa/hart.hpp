@@ -139,16 +139,10 @@ class Hart {
   void mret();
 };
 
-/// The address the load or store d will access, from the current registers.
+/// The address the load or store d will access, from the current registers: its addr_mode as the
+/// decoder reduced it to x[rs1] + x[ea_reg] + ea_imm (x0 reads 0), so no switch.
 inline uint32_t effective_address(const Hart& h, const struct DecodedInsn& d) {
-  switch (d.addr_mode) {
-    case AddrMode::kRs1Imm: return h.x[d.rs1] + static_cast<uint32_t>(d.imm);
-    case AddrMode::kRs1: return h.x[d.rs1];
-    case AddrMode::kRs1Rs2: return h.x[d.rs1] + h.x[d.rs2];
-    case AddrMode::kRs1Rs3: return h.x[d.rs1] + h.x[d.rs3];
-    case AddrMode::kNone: break;
-  }
-  return 0;
+  return h.x[d.rs1] + h.x[d.ea_reg] + static_cast<uint32_t>(d.ea_imm);
 }
 
 }  // namespace gap8::isa

@@ -124,8 +124,8 @@ struct alignas(64) DecodedInsn {
   uint32_t tags = 0;      ///< copy of the row's tags
   uint32_t touches = 0;   ///< reads | writes: the registers a load-use or mul hazard can hit
   uint32_t rd_written = 0;  ///< writes & reg_bit(rd): the result a load-use or mul hazard waits for (set by the core)
-  /// A load's or store's address as x[rs1] + x[ea_reg] + ea_imm whatever its addr_mode (x0 reads 0):
-  /// the core computes it where it stops in front of the access (set by the core).
+  /// addr_mode as a sum: a load's or store's address is x[rs1] + x[ea_reg] + ea_imm (x0 reads 0;
+  /// effective_address()). Set by the decoder with addr_mode.
   int32_t ea_imm = 0;
   uint8_t ea_reg = 0;
 };

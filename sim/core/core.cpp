@@ -98,8 +98,6 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
                                                                           : timing_class_of(d.tags));
   if (d.len == 4) d.touches |= kRedirectBit;  // a 4-byte instruction pays for an unaligned redirect
   d.rd_written = d.writes & isa::reg_bit(d.rd);
-  d.ea_imm = d.addr_mode == isa::AddrMode::kRs1Imm ? d.imm : 0;
-  d.ea_reg = d.addr_mode == isa::AddrMode::kRs1Rs2 ? d.rs2 : d.addr_mode == isa::AddrMode::kRs1Rs3 ? d.rs3 : 0;
   code_cache_->ram().note_code(code_ram_offset_ + off, d.len);
   return d;
 }
@@ -379,7 +377,7 @@ void Core::loop() {
     if constexpr (kStopAtMemory) {
       if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
         at_access_ = true;
-        access_addr_ = hart_.x[d.rs1] + hart_.x[d.ea_reg] + static_cast<uint32_t>(d.ea_imm);  // effective_address()
+        access_addr_ = isa::effective_address(hart_, d);
         return;
       }
     }

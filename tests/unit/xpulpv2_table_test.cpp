@@ -188,16 +188,26 @@ TEST(XpulpTable, OperandRegistersAndWritebacks) {
   EXPECT_EQ(d.writes, 0u);
   EXPECT_EQ(d.imm2, -7);
   // Address modes of the memory forms (the cluster arbitrates on them before executing).
+  // Each mode as the sum x[rs1] + x[ea_reg] + ea_imm that effective_address() computes.
   ASSERT_TRUE(dec.decode(0x00c9f283, d));  // p.lb x5,x12(x19)
   EXPECT_EQ(d.addr_mode, AddrMode::kRs1Rs2);
+  EXPECT_EQ(d.ea_reg, 12);
+  EXPECT_EQ(d.ea_imm, 0);
   ASSERT_TRUE(dec.decode(0x00ee4aa3, d));  // p.sb x14,x21(x28)
   EXPECT_EQ(d.addr_mode, AddrMode::kRs1Rs3);
+  EXPECT_EQ(d.ea_reg, 21);
+  EXPECT_EQ(d.ea_imm, 0);
   ASSERT_TRUE(dec.decode(0x0024fd0b, d));  // p.lb x26,x2(x9!)
   EXPECT_EQ(d.addr_mode, AddrMode::kRs1);
+  EXPECT_EQ(d.ea_reg, 0);
+  EXPECT_EQ(d.ea_imm, 0);
   ASSERT_TRUE(dec.decode(0x01f38a2b, d));  // p.sb x31,20(x7!)
   EXPECT_EQ(d.addr_mode, AddrMode::kRs1);
+  EXPECT_EQ(d.ea_imm, 0);
   ASSERT_TRUE(dec.decode(0x0049e603, d));  // p.elw x12,4(x19)
   EXPECT_EQ(d.addr_mode, AddrMode::kRs1Imm);
+  EXPECT_EQ(d.ea_reg, 0);
+  EXPECT_EQ(d.ea_imm, 4);
   // p.elw is a load with its own timing class tag.
   ASSERT_TRUE(dec.decode(0x0049e603, d));
   EXPECT_TRUE((d.tags & tag::kElw) && (d.tags & tag::kLoad));
