@@ -354,7 +354,9 @@ uint64_t Cluster::run_until(uint64_t until) {
         requested |= 1u << c;
       }
     }
-    if (cores_only && !same_bank) [[likely]] {  // the cores alone, in different banks: all granted
+    // The cores alone, in different banks: all granted, and the group commits with no losers. (The
+    // general path below grants such a cycle the same way; folding this one into it costs 0.6%.)
+    if (cores_only && !same_bank) [[likely]] {
       if ((requested & (requested - 1)) != 0) xbar_.grant_distinct(requested, bank_of_core_);  // else: not arbitrated
       if (!commit_group(tied, 0, first, until)) return now_;
       continue;
