@@ -41,7 +41,6 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w->ram = &ram;
   w->ram_offset = offset;
   w->latency = latency;
-  w->extra_latency = latency - 1;
   w->name = std::move(name);
   w->bank_counts = bank_counts != nullptr ? bank_counts : w->unbanked_counts;
   w->fast_size = size;
@@ -64,7 +63,6 @@ void AddressSpace::map_device(uint32_t base, uint32_t size, Device& dev, uint32_
   w->size = size;
   w->device = &dev;
   w->latency = latency;
-  w->extra_latency = latency - 1;
   w->name = std::move(name);
   link(w.get());
   windows_.push_back(std::move(w));
@@ -156,7 +154,7 @@ void AddressSpace::remember(uint32_t addr, unsigned size) {
   const uint32_t off = addr - w->base;
   if (uint64_t{off} + size > w->fast_size) return;  // a device, a timed port, unmapped, another window
   auto end = [&](uint32_t n) { return w->fast_size >= n ? w->fast_size - n + 1 : 0; };
-  mru_ = {w->base, {end(1), end(2), end(4)}, w->host, w->bank_counts, w->ram, w->ram_offset, w->extra_latency};
+  mru_ = {w->base, {end(1), end(2), end(4)}, w->host, w->bank_counts, w->ram, w->ram_offset, w->latency - 1};
 }
 
 // The slow paths: the access itself (access() counts and moves the data as the inline path does),

@@ -36,7 +36,6 @@ struct Window {
   uint32_t ram_offset = 0; ///< offset of base inside ram (aliases map part of a RAM)
   Device* device = nullptr;
   uint32_t latency = 1;    ///< cycles per access from this view
-  uint32_t extra_latency = 0;  ///< latency - 1: what an access adds to the stall
   std::string name;
   const Window* next = nullptr;  ///< the next window starting in the same chunk, by base
   /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15): the cluster
@@ -81,6 +80,10 @@ class AddressSpace {
   void set_initiator(const Initiator& who) { who_ = who; }
   const Initiator& initiator() const { return who_; }
 
+  /// Whether an access of `size` bytes at addr crosses a word boundary: two bus accesses on GAP8,
+  /// which the core charges (the inline paths leave such accesses to the slow path).
+  static constexpr bool crosses_word(uint32_t addr, unsigned size) { return (addr & 3) + size > 4; }
+
   /// Cycles beyond one that accesses since the last take_stall_cycles() cost.
   uint32_t take_stall_cycles() { return take_access_record() & ~kSlowAccess; }
   /// The same cycles, with kSlowAccess set if an access since took the slow path: only those can be
@@ -114,7 +117,7 @@ class AddressSpace {
   template <typename T>
   bool load_fast(uint32_t addr, T& v) {
     const uint32_t off = addr - mru_.base;
-    if (off >= mru_.limit<T>() || misaligned<T>(addr)) [[unlikely]]
+    if (off >= mru_.limit<T>() || (sizeof(T) > 1 && crosses_word(addr, sizeof(T)))) [[unlikely]]
       return false;
     std::memcpy(&v, mru_.host + off, sizeof(T));
     stall_ += mru_.extra_latency;
@@ -124,7 +127,7 @@ class AddressSpace {
   template <typename T>
   bool store_fast(uint32_t addr, T value) {
     const uint32_t off = addr - mru_.base;
-    if (off >= mru_.limit<T>() || misaligned<T>(addr)) [[unlikely]]
+    if (off >= mru_.limit<T>() || (sizeof(T) > 1 && crosses_word(addr, sizeof(T)))) [[unlikely]]
       return false;
     std::memcpy(mru_.host + off, &value, sizeof(T));
     mru_.ram->note_store(mru_.ram_offset + off, sizeof(T));
@@ -146,7 +149,8 @@ class AddressSpace {
 
   /// The fast fields of the RAM window that served the last access (a one-entry cache in front of
   /// the chunk table, first in the object): the inline paths serve an access to it without reading
-  /// the table or the Window. The slow path refills it; fast_size 0 (no window yet) serves nothing.
+  /// the table or the Window. The slow path refills it; with `end` all 0 (no window yet) it serves
+  /// nothing.
   struct Mru {
     uint32_t base = 0;
     /// An access of N bytes at offset off is served when off < end[N / 2]: end = fast_size - N + 1,
@@ -161,14 +165,8 @@ class AddressSpace {
     uint64_t* bank_counts = nullptr;
     Ram* ram = nullptr;
     uint32_t ram_offset = 0;
-    uint32_t extra_latency = 0;
+    uint32_t extra_latency = 0;  ///< the window's latency - 1: what an access adds to the stall
   };
-  /// Whether an access of T at addr crosses a word boundary (two bus accesses on GAP8).
-  template <typename T>
-  static bool misaligned(uint32_t addr) {
-    if constexpr (sizeof(T) == 1) return false;
-    else return (addr & 3) + sizeof(T) > 4;
-  }
   /// Makes the window holding [addr, addr + size) the MRU one if the inline path may serve it there.
   void remember(uint32_t addr, unsigned size);
 

@@ -123,7 +123,8 @@ uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
   const isa::Hart& h = hart_;
   const uint32_t mem = record & ~memory::AddressSpace::kSlowAccess;
   if (mem != 0) count_external(is_load, mem);
-  if ((record & memory::AddressSpace::kSlowAccess) == 0 || ((h.mem_addr & 3) + h.mem_size) <= 4) return mem;
+  if ((record & memory::AddressSpace::kSlowAccess) == 0 || !memory::AddressSpace::crosses_word(h.mem_addr, h.mem_size))
+    return mem;
   stats_.misaligned += timing_.misaligned_penalty;
   return mem + timing_.misaligned_penalty;
 }
