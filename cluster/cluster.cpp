@@ -151,7 +151,8 @@ void Cluster::check_halted(sim::Core& core) {
 }
 
 // Runs core c alone (see run_until) and records whether it stopped in front of a data access.
-// kAtAccess: the core starts in front of one (in the calendar, in at_access_, not in need_).
+// kAtAccess: the core starts in front of one (in at_access_, not in need_), and its round has taken
+// it out of the calendar.
 template <bool kAtAccess>
 [[gnu::always_inline]] inline void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
   sim::Core& core = *core_ptrs_[c];
@@ -164,7 +165,10 @@ template <bool kAtAccess>
       at_access_ |= bit;
       need_ &= ~bit;
     }
-    cal_.move<kAtAccess>(c, at, now_);  // (a core at an access is in the calendar)
+    if constexpr (kAtAccess)
+      cal_.insert(c, at, now_);
+    else
+      cal_.move(c, at, now_);  // (a core at an access is in the calendar)
     return;
   }
   at_access_ &= ~bit;
@@ -186,8 +190,9 @@ template <bool kAtAccess>
 }
 
 // The commit phase of a group of same-cycle accesses (3b below): losers stall a cycle, winners run
-// alone through their access in core order. False when stopped; a debug stop saves where, so that
-// the next run_until goes on with the rest of the group without arbitrating it again.
+// alone through their access in core order. The members are out of the calendar (each is filed
+// again here). False when stopped; a debug stop saves where, so that the next run_until goes on
+// with the rest of the group without arbitrating it again (the calendar is rebuilt then).
 [[gnu::always_inline]] inline bool Cluster::commit_group(uint32_t members, uint32_t losers, uint64_t first,
                                                         uint64_t until) {
   for (uint32_t r = members; r != 0; r &= r - 1) {
@@ -195,7 +200,7 @@ template <bool kAtAccess>
     sim::Core& core = *core_ptrs_[c];
     if (losers & (1u << c)) {
       core.stall(1, &sim::CoreStats::tcdm_conflict);
-      cal_.move(c, core.cycle(), now_);
+      cal_.insert(c, core.cycle(), now_);
       continue;
     }
     run_alone<true>(c, until, first + 1);
@@ -236,7 +241,10 @@ uint64_t Cluster::run_until(uint64_t until) {
       return now_;
     }
   }
-  if (r.kind == Resume::kGroup && !commit_group(r.members, r.losers, r.limit - 1, until)) return now_;
+  if (r.kind == Resume::kGroup) {
+    for (uint32_t m = r.members; m != 0; m &= m - 1) cal_.remove(static_cast<unsigned>(std::countr_zero(m)));
+    if (!commit_group(r.members, r.losers, r.limit - 1, until)) return now_;
+  }
   while (!stop_) {
     // 1. Every running core that is not already stopped in front of a data access (need_) runs
     //    alone up to its next one: what it executes before that touches only its own registers.
@@ -259,6 +267,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     // `first`: the earliest access, `tied`: the cores there, `second`: the earliest one after it.
     uint64_t first = UINT64_MAX, second = UINT64_MAX;
     uint32_t tied = 0;
+    unsigned first_slot = Calendar::kSlots;  ///< the slot of `first` (kSlots: the far path found it)
     // The common round: only cores at accesses, all within the calendar's wheel, no DMA transfer
     // and no FC request (then dma_at and ext_at below stay UINT64_MAX).
     const bool cores_only = (need_ | cal_.far) == 0 && !ext_.pending && !dma_.busy();
@@ -269,6 +278,7 @@ uint64_t Cluster::run_until(uint64_t until) {
         const unsigned off = static_cast<unsigned>(std::countr_zero(rot));
         first = now_ + off;
         tied = cal_.slot[(base + off) % Calendar::kSlots];
+        first_slot = (base + off) % Calendar::kSlots;
         const uint64_t rest = rot & (rot - 1);
         if (rest != 0) second = now_ + static_cast<unsigned>(std::countr_zero(rest));
       }
@@ -319,6 +329,11 @@ uint64_t Cluster::run_until(uint64_t until) {
       second = std::min({second, dma_at, ext_at});
     }
     now_ = first;
+    // The cores of `first` leave the calendar; their runs (or stalls) file them again.
+    if (first_slot != Calendar::kSlots) [[likely]]
+      cal_.take_slot(first_slot);
+    else
+      for (uint32_t m = tied; m != 0; m &= m - 1) cal_.remove(static_cast<unsigned>(std::countr_zero(m)));
     if ((tied & (tied - 1)) == 0 && dma_at != first && ext_at != first) {
       // 3a. One core alone is earliest: no other access can meet its accesses in a bank until
       //     cycle `second`, so it runs on, accesses included, until its next access at or after

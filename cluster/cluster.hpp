@@ -281,6 +281,13 @@ class Cluster {
       slot[t % kSlots] |= bit;
       occupied |= uint64_t{1} << (t % kSlots);
     }
+    /// Takes every core filed in slot s out of the calendar (a round's earliest cores, which the
+    /// round then runs and files again with insert()).
+    void take_slot(unsigned s) {
+      members &= ~slot[s];
+      slot[s] = 0;
+      occupied &= ~(uint64_t{1} << s);
+    }
     void clear() {
       for (uint64_t o = occupied; o != 0; o &= o - 1) slot[static_cast<unsigned>(__builtin_ctzll(o))] = 0;
       occupied = 0;
