@@ -157,7 +157,7 @@ template <bool kAtAccess>
 [[gnu::always_inline]] inline void Cluster::run_alone(unsigned c, uint64_t until, uint64_t access_limit) {
   sim::Core& core = *core_ptrs_[c];
   current_ = &core;
-  const uint64_t at = core.run_to_access(until, access_limit);
+  const uint64_t at = kAtAccess ? core.run_from_access(until, access_limit) : core.run_to_access(until, access_limit);
   current_ = nullptr;
   const uint32_t bit = 1u << c;
   if (at != sim::Core::kNotAtAccess) [[likely]] {  // running, in front of an access: settle(c) in short

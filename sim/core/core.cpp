@@ -484,7 +484,8 @@ uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
   return at_access_ && state_ == CoreState::kRunning ? hart_.cycle : kNotAtAccess;
 }
 
-[[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {
+template <bool kFromAccess>
+[[gnu::always_inline]] inline uint64_t Core::run_to_access_fast(uint64_t until, uint64_t access_limit) {
   if (observer_ != nullptr || irq_ready() || state_ != CoreState::kRunning) [[unlikely]]
     return run_to_access_general(until, access_limit);
   at_access_ = false;
@@ -496,13 +497,30 @@ uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
   // As run()'s loop: after an illegal CSR trapped, or when the loop was cut short for an interrupt
   // alone, the general entry goes on (it takes the interrupt first). The arguments are read back
   // from members, so that they are not kept on the host's stack across the loop.
-  if (!guarded([&] { loop<false, true>(); })) [[unlikely]]
+  // kFromAccess: the first instruction is a data access known to issue before access_limit (the
+  // core stopped in front of it, and the scheduler now lets it go): it runs without the test.
+  if (!guarded([&] {
+        if constexpr (kFromAccess) {
+          if (hart_.cycle >= until_) return;
+          const uint32_t pc = hart_.pc;
+          step_inline<false>(fetch_fast(pc), pc);
+        }
+        loop<false, true>();
+      })) [[unlikely]]
     return run_to_access_general(run_until_, access_limit_);
   if (at_access_) [[likely]]
     return hart_.cycle;  // the loop returns in front of an access only while running
   if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning) [[unlikely]]
     return run_to_access_general(run_until_, access_limit_);
   return kNotAtAccess;
+}
+
+[[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {
+  return run_to_access_fast<false>(until, access_limit);
+}
+
+[[gnu::flatten]] uint64_t Core::run_from_access(uint64_t until, uint64_t access_limit) {
+  return run_to_access_fast<true>(until, access_limit);
 }
 
 void Core::sleep_until(uint64_t cycle) {

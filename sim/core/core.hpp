@@ -101,6 +101,9 @@ class Core {
   /// interrupt to take (the general entry otherwise). Same results as run(), but returns the cycle
   /// of the data access it stopped in front of (the core is then running), or kNotAtAccess.
   uint64_t run_to_access(uint64_t until, uint64_t access_limit);
+  /// run_to_access for a core that run_to_access left in front of an access that issues before
+  /// access_limit: that access is executed without testing it again.
+  uint64_t run_from_access(uint64_t until, uint64_t access_limit);
   static constexpr uint64_t kNotAtAccess = UINT64_MAX;
   /// After run(..., true): whether it stopped in front of a data access, and its address.
   bool stopped_at_access() const { return at_access_; }
@@ -180,6 +183,8 @@ class Core {
  private:
   template <bool kTrace, bool kStopAtMemory>
   void loop();
+  template <bool kFromAccess>
+  uint64_t run_to_access_fast(uint64_t until, uint64_t access_limit);
   template <bool kTrace>
   uint32_t step_inline(const isa::DecodedInsn& d, uint32_t pc);  ///< pc: hart().pc, from a register
   void handle_illegal_csr(const isa::IllegalCsr& e);
