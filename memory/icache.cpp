@@ -22,7 +22,15 @@ ICache::ICache(std::string name, const ICacheConfig& cfg)
 
 void ICache::flush() {
   for (Line& l : lines_) l.valid = false;
-  ++generation_;
+  drop_shortcuts();
+}
+
+void ICache::drop_shortcuts() {
+  for (ShortcutTable& t : tables_)
+    for (Shortcut& s : t) {
+      s.settle();
+      s = Shortcut{};
+    }
 }
 
 uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
@@ -37,29 +45,35 @@ uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {
   uint32_t line = pc >> line_shift_;
   uint32_t set = line & (sets_ - 1);
   Line* ways = &lines_[static_cast<size_t>(set) * cfg_.ways];
+  for (uint32_t w = 0; w < cfg_.ways; ++w)
+    if (ways[w].valid && ways[w].tag == line) return lookup_hit(set, w, now);
+  // A miss: the ages the fetchers' tables hold back are applied before the victim is picked, and
+  // the tables are emptied (the victim may be a line in them).
+  drop_shortcuts();
   Line* victim = &ways[0];
   for (uint32_t w = 0; w < cfg_.ways; ++w) {
     Line& l = ways[w];
-    if (l.valid && l.tag == line) {
-      l.last_use = std::max(l.last_use, now);
-      mru_[set] = static_cast<uint8_t>(w);
-      if (l.ready_at > now) {
-        ++stats_.refill_waits;
-        return static_cast<uint32_t>(l.ready_at - now);
-      }
-      last_hit_ = &l.last_use;
-      return 0;
-    }
     if (!l.valid || (victim->valid && l.last_use < victim->last_use)) victim = &l;
   }
   ++stats_.misses;
-  ++generation_;
   mru_[set] = static_cast<uint8_t>(victim - ways);
   victim->valid = true;
   victim->tag = line;
   victim->last_use = now;
   victim->ready_at = now + cfg_.miss_penalty;
   return cfg_.miss_penalty;
+}
+
+uint32_t ICache::lookup_hit(uint32_t set, uint32_t way, uint64_t now) {
+  Line& l = lines_[static_cast<size_t>(set) * cfg_.ways + way];
+  l.last_use = std::max(l.last_use, now);
+  mru_[set] = static_cast<uint8_t>(way);
+  if (l.ready_at > now) {
+    ++stats_.refill_waits;
+    return static_cast<uint32_t>(l.ready_at - now);
+  }
+  last_hit_ = &l.last_use;
+  return 0;
 }
 
 uint32_t ICacheCtrl::read(uint32_t offset, unsigned size, const Initiator&) {

@@ -16,7 +16,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,8 @@ struct ICacheStats {
 class ICache {
  public:
   ICache(std::string name, const ICacheConfig& cfg);
+  ICache(const ICache&) = delete;  // the fetchers hold pointers into it
+  ICache& operator=(const ICache&) = delete;
 
   const std::string& name() const { return name_; }
   unsigned line_shift() const { return line_shift_; }
@@ -61,20 +65,37 @@ class ICache {
     return fetch_slow(pc, now);
   }
 
-  /// A fetcher's shortcut to a line it hit (Core keeps sixteen): after a fetch() that returned 0 from a
-  /// lookup, last_hit() is that line's age, else nullptr. While generation() is unchanged (no
-  /// refill, flush or enable change since), the line is still present and ready, and
-  /// hit_again(age, now) is the same lookup as fetch() of that line at `now`.
-  uint64_t* last_hit() const { return last_hit_; }
-  uint64_t generation() const { return generation_; }
-  void hit_again(uint64_t* age, uint64_t now) {
+  /// A fetcher's shortcut table (Core keeps one): lines it hit, direct-mapped by line, each with
+  /// the line's age in the cache. A hit through the table (hit_shortcut) is the same lookup as
+  /// fetch() of that line, for less work: it counts the lookup and notes its cycle in `pending`,
+  /// and the age becomes max(age, pending) when the cache next picks a victim or the entry is
+  /// reused. That gives the same victims as ageing at once: an age only grows by max, and only the
+  /// choice of a victim reads it. A refill, a flush or an enable change empties every table (a line
+  /// may be gone), after applying what is pending. A fetcher's clock never goes back, so its latest
+  /// hit is its greatest.
+  struct Shortcut {
+    uint32_t line = ~0u;
+    uint64_t* age = nullptr;
+    uint64_t pending = 0;
+    void settle() {
+      if (age != nullptr) *age = std::max(*age, pending);
+    }
+  };
+  static constexpr unsigned kShortcutLines = 16;  ///< 256 bytes of code with 16-byte lines: a kernel's loop nest
+  using ShortcutTable = std::array<Shortcut, kShortcutLines>;
+  /// A new fetcher's table, emptied by the cache when needed; valid as long as the cache.
+  ShortcutTable& attach_fetcher() { return tables_.emplace_back(); }
+  void hit_shortcut(Shortcut& s, uint64_t now) {
     ++stats_.lookups;
-    *age = std::max(*age, now);
+    s.pending = now;
   }
+  /// After a fetch() that returned 0 from a lookup, last_hit() is that line's age, else nullptr: what
+  /// a fetcher files in its table.
+  uint64_t* last_hit() const { return last_hit_; }
 
   void set_enabled(bool on) {
     enabled_ = on;
-    ++generation_;
+    drop_shortcuts();
   }
   bool enabled() const { return enabled_; }
   void flush();
@@ -92,6 +113,10 @@ class ICache {
     uint32_t base, size;
   };
   uint32_t fetch_slow(uint32_t pc, uint64_t now);
+  /// fetch_slow's hit in way `way` of set `set`: ages the line; a refill still under way is waited for.
+  uint32_t lookup_hit(uint32_t set, uint32_t way, uint64_t now);
+  /// Applies every table's pending ages and empties the tables.
+  void drop_shortcuts();
 
   std::string name_;
   ICacheConfig cfg_;
@@ -103,7 +128,7 @@ class ICache {
   bool enabled_;
   ICacheStats stats_;
   uint64_t* last_hit_ = nullptr;  ///< see last_hit()
-  uint64_t generation_ = 0;       ///< bumped by every refill, flush and enable change
+  std::deque<ShortcutTable> tables_;  ///< the fetchers' (a deque: they never move)
 };
 
 /// The icache control block (FACTS.md C: ENABLE at 0x00 - the runtime writes 0xFFFFFFFF - and

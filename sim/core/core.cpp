@@ -246,25 +246,24 @@ void Core::hwloop_step(uint32_t pc) {
 }
 
 // The instruction cache's lookup of a new line: a line this core hit before is looked up again
-// through its memo while the cache has not changed since (true); else the full lookup is due.
+// through its shortcut table while it is there (true); else the full lookup is due.
 [[gnu::always_inline]] inline bool Core::icache_hit_again(uint32_t line, uint64_t now) {
-  memory::ICache& ic = *icache_;
-  const IcacheMemo& m = memo_[line % kMemoLines];
-  if (m.line != line || ic.generation() != memo_gen_) [[unlikely]]
+  memory::ICache::Shortcut& s = (*shortcuts_)[line % memory::ICache::kShortcutLines];
+  if (s.line != line) [[unlikely]]
     return false;
-  ic.hit_again(m.age, now);
+  icache_->hit_shortcut(s, now);
   return true;
 }
 
-// The full lookup: its stall cycles, counted as icache stalls.
+// The full lookup: its stall cycles, counted as icache stalls. The line takes the entry of the
+// table it maps to (what that entry held back is applied first).
 uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
   memory::ICache& ic = *icache_;
-  const uint32_t stall = ic.fetch(pc, now);
-  if (ic.generation() != memo_gen_) {
-    memo_gen_ = ic.generation();
-    for (IcacheMemo& m : memo_) m.line = ~0u;
-  }
-  if (uint64_t* age = ic.last_hit()) memo_[line % kMemoLines] = {line, age};
+  memory::ICache::Shortcut& s = (*shortcuts_)[line % memory::ICache::kShortcutLines];
+  s.settle();
+  s = {};
+  const uint32_t stall = ic.fetch(pc, now);  // (a refill empties every table, s too)
+  if (uint64_t* age = ic.last_hit()) s = {line, age, now};
   stats_.imiss += stall;
   return stall;
 }

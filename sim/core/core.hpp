@@ -86,7 +86,7 @@ class Core {
     icache_ = c;
     icache_line_ = ~0u;
     icache_shift_ = c != nullptr ? c->line_shift() : 31;
-    for (IcacheMemo& m : memo_) m.line = ~0u;
+    shortcuts_ = c != nullptr ? &c->attach_fetcher() : nullptr;
   }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
@@ -220,17 +220,9 @@ class Core {
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
-  // Lines this core hit, with their ages in the cache (ICache::last_hit), direct-mapped by line,
-  // valid while the cache's generation is memo_gen_: looking one up again is ICache::hit_again,
-  // which is the same lookup for less work. 16 lines (256 bytes of code with 16-byte lines): a
-  // kernel's loop nest.
-  struct IcacheMemo {
-    uint32_t line = ~0u;
-    uint64_t* age = nullptr;
-  };
-  static constexpr unsigned kMemoLines = 16;
-  IcacheMemo memo_[kMemoLines];
-  uint64_t memo_gen_ = 0;
+  /// Lines this core hit (ICache::ShortcutTable): a line looked up again through it is the same
+  /// lookup for less work.
+  memory::ICache::ShortcutTable* shortcuts_ = nullptr;
   uint64_t until_ = 0;
   uint64_t access_limit_ = 0;
   uint64_t run_until_ = 0;  ///< run_to_access's `until` (until_ may be cut short during the loop)
