@@ -207,8 +207,8 @@ class Core {
   bool irq_ready() const { return hart_.mip != 0 && (hart_.mstatus & isa::kMstatusMie) != 0; }
   [[noreturn]] void fault(const std::string& what) const;
 
+  isa::Hart hart_;  ///< first: the semantics' Hart& is the core's own address (one register less in the loop)
   std::string name_;
-  isa::Hart hart_;
   memory::AddressSpace& view_;
   const isa::Decoder& decoder_;
   const TimingParams& timing_;
