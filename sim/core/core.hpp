@@ -211,7 +211,7 @@ class Core {
   std::string name_;
   memory::AddressSpace& view_;
   const isa::Decoder& decoder_;
-  const TimingParams& timing_;
+  const TimingParams timing_;  ///< a copy, fixed at construction: read off the core's own address in the loop
   mutable CoreStats stats_;  ///< all but `instructions`, which stats() fills in
   uint64_t illegal_csrs_ = 0;  ///< trapped CSR accesses: issued and counted as instructions, not retired
   std::unique_ptr<PerfCounters> perf_;

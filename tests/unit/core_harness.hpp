@@ -205,10 +205,10 @@ class CoreHarness {
   memory::AddressSpace& view() { return view_; }
   memory::Ram& ram() { return ram_; }
   sim::DecodeCache& cache() { return cache_; }
-  sim::TimingParams& timing() { return timing_; }
+  const sim::TimingParams& timing() const { return timing_; }
 
  private:
-  sim::TimingParams timing_;  // the core keeps a reference: declared before it
+  sim::TimingParams timing_;  // the core takes a copy when it is built: declared before it
   memory::Ram ram_;
   sim::DecodeCache cache_;
   memory::AddressSpace view_;
