@@ -242,7 +242,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     }
   }
   if (r.kind == Resume::kGroup) {
-    for (uint32_t m = r.members; m != 0; m &= m - 1) cal_.remove(static_cast<unsigned>(std::countr_zero(m)));
+    cal_.remove_each(r.members);  // (commit_group files them again)
     if (!commit_group(r.members, r.losers, r.limit - 1, until)) return now_;
   }
   while (!stop_) {
@@ -267,7 +267,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     // `first`: the earliest access, `tied`: the cores there, `second`: the earliest one after it.
     uint64_t first = UINT64_MAX, second = UINT64_MAX;
     uint32_t tied = 0;
-    unsigned first_slot = Calendar::kSlots;  ///< the slot of `first` (kSlots: the far path found it)
+    unsigned first_slot = Calendar::kSlots;  // the slot of `first` (kSlots: the far path found it)
     // The common round: only cores at accesses, all within the calendar's wheel, no DMA transfer
     // and no FC request (then dma_at and ext_at below stay UINT64_MAX).
     const bool cores_only = (need_ | cal_.far) == 0 && !ext_.pending && !dma_.busy();
@@ -333,7 +333,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     if (first_slot != Calendar::kSlots) [[likely]]
       cal_.take_slot(first_slot);
     else
-      for (uint32_t m = tied; m != 0; m &= m - 1) cal_.remove(static_cast<unsigned>(std::countr_zero(m)));
+      cal_.remove_each(tied);
     if ((tied & (tied - 1)) == 0 && dma_at != first && ext_at != first) {
       // 3a. One core alone is earliest: no other access can meet its accesses in a bank until
       //     cycle `second`, so it runs on, accesses included, until its next access at or after

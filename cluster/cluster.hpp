@@ -281,6 +281,10 @@ class Cluster {
       slot[t % kSlots] |= bit;
       occupied |= uint64_t{1} << (t % kSlots);
     }
+    /// Takes each of `cores` out of the calendar (those that are in it).
+    void remove_each(uint32_t cores) {
+      for (uint32_t m = cores; m != 0; m &= m - 1) remove(static_cast<unsigned>(__builtin_ctz(m)));
+    }
     /// Takes every core filed in slot s out of the calendar (a round's earliest cores, which the
     /// round then runs and files again with insert()).
     void take_slot(unsigned s) {
