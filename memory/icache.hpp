@@ -89,8 +89,16 @@ class ICache {
     ++stats_.lookups;
     s.pending = now;
   }
-  /// After a fetch() that returned 0 from a lookup, last_hit() is that line's age, else nullptr: what
-  /// a fetcher files in its table.
+  /// fetch() for a fetcher whose table missed: the line takes its entry `s` of the table (what s held
+  /// back is applied first), filed there if the lookup hit a ready line. Returns the stall cycles.
+  uint32_t fetch_and_file(Shortcut& s, uint32_t pc, uint64_t now) {
+    s.settle();
+    s = Shortcut{};
+    const uint32_t stall = fetch(pc, now);  // (a refill empties every table, s too)
+    if (last_hit_ != nullptr) s = {pc >> line_shift_, last_hit_, now};
+    return stall;
+  }
+  /// After a fetch() that returned 0 from a lookup, last_hit() is that line's age, else nullptr.
   uint64_t* last_hit() const { return last_hit_; }
 
   void set_enabled(bool on) {

@@ -256,14 +256,9 @@ void Core::hwloop_step(uint32_t pc) {
 }
 
 // The full lookup: its stall cycles, counted as icache stalls. The line takes the entry of the
-// table it maps to (what that entry held back is applied first).
+// table it maps to.
 uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
-  memory::ICache& ic = *icache_;
-  memory::ICache::Shortcut& s = (*shortcuts_)[line % memory::ICache::kShortcutLines];
-  s.settle();
-  s = {};
-  const uint32_t stall = ic.fetch(pc, now);  // (a refill empties every table, s too)
-  if (uint64_t* age = ic.last_hit()) s = {line, age, now};
+  const uint32_t stall = icache_->fetch_and_file((*shortcuts_)[line % memory::ICache::kShortcutLines], pc, now);
   stats_.imiss += stall;
   return stall;
 }

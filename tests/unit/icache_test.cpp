@@ -73,28 +73,30 @@ TEST(ICache, FlushInvalidatesEveryLine) {
   EXPECT_EQ(c.fetch(kL2, 100), c.config().miss_penalty);
 }
 
-// The fetchers' shortcut tables (Core keeps one): last_hit() names the line a fetch hit when it was
-// ready; a hit through a table is the same lookup as fetch() of that line, its age applied when a
-// victim is picked; a refill, a flush and an enable change empty every table.
+// The fetchers' shortcut tables (Core keeps one): fetch_and_file() files a line a fetch hit when it
+// was ready; a hit through a table is the same lookup as fetch() of that line, its age applied when
+// a victim is picked or the entry is reused; a refill, a flush and an enable change empty every table.
 TEST(ICache, FetcherShortcutTables) {
   TestCache c;
   ICache::ShortcutTable& mine = c.attach_fetcher();
   ICache::ShortcutTable& other = c.attach_fetcher();
-  EXPECT_EQ(c.fetch(kL2, 0), c.config().miss_penalty);
-  EXPECT_EQ(c.last_hit(), nullptr) << "a miss is no hit";
-  EXPECT_EQ(c.fetch(kL2 + 4, 5), c.config().miss_penalty - 5);
-  EXPECT_EQ(c.last_hit(), nullptr) << "a refill wait is no hit on a ready line";
-  EXPECT_EQ(c.fetch(kL2, 100), 0u);
-  uint64_t* age = c.last_hit();
+  const uint32_t line_a = kL2 >> c.line_shift();  // entry 0 of a table
+  const uint32_t penalty = c.config().miss_penalty;
+  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 0), penalty);
+  EXPECT_EQ(mine[0].line, ~0u) << "a miss files nothing";
+  EXPECT_EQ(c.fetch_and_file(mine[0], kL2 + 4, 5), penalty - 5);
+  EXPECT_EQ(mine[0].line, ~0u) << "a refill wait files nothing";
+  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 100), 0u);
+  ASSERT_EQ(mine[0].line, line_a) << "a hit on a ready line is filed";
+  uint64_t* const age = mine[0].age;
   ASSERT_NE(age, nullptr);
-  const uint32_t line_a = kL2 >> c.line_shift();
-  mine[0] = {line_a, age, 0};
-  other[0] = {line_a, age, 0};
+  EXPECT_EQ(c.fetch_and_file(other[0], kL2, 100), 0u);
+  EXPECT_EQ(other[0].line, line_a);
   // A hit through the table at 1000 counts as a lookup and ages A, but only when a victim is picked:
   // B..E fill the set at 201..204, and the first miss applies A's 1000, so A, the newest, stays
   // (aged 100, it would be E's victim).
   c.hit_shortcut(mine[0], 1000);
-  EXPECT_EQ(c.stats().lookups, 4u);
+  EXPECT_EQ(c.stats().lookups, 5u);
   EXPECT_EQ(*age, 100u) << "held back until a victim is picked";
   c.fetch(kL2 + kSetStride, 201);
   EXPECT_EQ(*age, 1000u);
@@ -102,18 +104,27 @@ TEST(ICache, FetcherShortcutTables) {
   EXPECT_EQ(other[0].line, ~0u);
   for (uint32_t i = 2; i <= 4; ++i) c.fetch(kL2 + i * kSetStride, 200 + i);
   EXPECT_EQ(c.fetch(kL2, 2000), 0u) << "A was aged by its hit through the table";
-  EXPECT_EQ(c.fetch(kL2 + kSetStride, 2001), c.config().miss_penalty) << "B was the victim";
+  EXPECT_EQ(c.fetch(kL2 + kSetStride, 2001), penalty) << "B was the victim";
+  // The entry reused by another line applies what it held back first.
+  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 3000), 0u);
+  c.hit_shortcut(mine[0], 4000);
+  const uint32_t line_f = kL2 + ICache::kShortcutLines * c.config().line_bytes;  // also entry 0
+  c.fetch_and_file(mine[0], line_f, 4001);
+  EXPECT_EQ(*age, 4000u);
   // A flush and an enable change empty the tables, after applying what they held back.
-  EXPECT_EQ(c.fetch(kL2, 5000), 0u);
-  mine[0] = {line_a, c.last_hit(), 0};
+  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 5000), 0u);
   c.hit_shortcut(mine[0], 6000);
-  uint64_t* const age_a = mine[0].age;
   c.flush();
   EXPECT_EQ(mine[0].line, ~0u);
-  EXPECT_EQ(*age_a, 6000u);
-  mine[1] = {line_a, age_a, 0};
+  EXPECT_EQ(*age, 6000u);
+  c.fetch_and_file(mine[0], kL2, 6001);  // a miss: the flush emptied the cache
+  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 7000), 0u);
+  ASSERT_EQ(mine[0].line, line_a);
+  uint64_t* const age_refilled = mine[0].age;  // (the flush emptied A's way)
+  c.hit_shortcut(mine[0], 8000);
   c.set_enabled(false);
-  EXPECT_EQ(mine[1].line, ~0u);
+  EXPECT_EQ(mine[0].line, ~0u);
+  EXPECT_EQ(*age_refilled, 8000u);
   c.set_enabled(true);
   EXPECT_EQ(c.fetch(0x10000000, 0), 0u);
   EXPECT_EQ(c.last_hit(), nullptr) << "an uncached fetch is no lookup";
