@@ -48,7 +48,7 @@ void Core::take_refund(const isa::DecodedInsn& d) {
 void Core::reset(uint32_t pc) {
   hart_.pc = pc;
   hart_.npc = pc;
-  state_ = CoreState::kRunning;
+  set_state(CoreState::kRunning);
   hazard_mask_ = 0;
   prev_ = &kNoInsn;
 }
@@ -202,12 +202,12 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       stats_.multicycle += t.trap_entry_cycles - 1;
       break;
     case TimingClass::kWfi:
-      state_ = CoreState::kSleeping;
+      set_state(CoreState::kSleeping);
       until_ = 0;
       break;
     case TimingClass::kEbreak:
       if (h.halted) {
-        state_ = CoreState::kHalted;
+        set_state(CoreState::kHalted);
         until_ = 0;
       }
       break;
@@ -278,7 +278,7 @@ uint32_t Core::undo_blocked(uint32_t pc, uint32_t cost) {
     h.cycle += cost - 1;
     return cost - 1;
   }
-  state_ = CoreState::kSleeping;
+  set_state(CoreState::kSleeping);
   h.cycle += cost;
   stats_.elw += cost;
   return cost;
@@ -426,7 +426,7 @@ uint32_t Core::step() {
 
 void Core::wake(uint64_t cycle) {
   if (state_ != CoreState::kSleeping) return;
-  state_ = CoreState::kRunning;
+  set_state(CoreState::kRunning);
   sleep_until(cycle);
   sleep_bucket_ = &CoreStats::sleep;
   if (wake_hook_) wake_hook_();
@@ -480,7 +480,7 @@ uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
 
 template <bool kFromAccess>
 [[gnu::always_inline]] inline uint64_t Core::run_to_access_fast(uint64_t until, uint64_t access_limit) {
-  if (observer_ != nullptr || irq_ready() || state_ != CoreState::kRunning) [[unlikely]]
+  if (general_entry_) [[unlikely]]  // an observer, an IRQ line up, or not running
     return run_to_access_general(until, access_limit);
   at_access_ = false;
   until_ = until;

@@ -78,9 +78,15 @@ class Core {
   const isa::Decoder& decoder() const { return decoder_; }
 
   void reset(uint32_t pc);
-  void set_state(CoreState s) { state_ = s; }
+  void set_state(CoreState s) {
+    state_ = s;
+    update_entry();
+  }
   /// Any observer of retired instructions (the tracer, the profiler); nullptr: the fast loop.
-  void set_observer(RetireObserver* o) { observer_ = o; }
+  void set_observer(RetireObserver* o) {
+    observer_ = o;
+    update_entry();
+  }
   /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra).
   void set_icache(memory::ICache* c) {
     icache_ = c;
@@ -122,6 +128,7 @@ class Core {
   /// buffer bit n), then jumps to mtvec + 4n.
   void set_irq_lines(uint32_t lines) {
     hart_.mip = lines;
+    update_entry();
     if (lines != 0 && (hart_.mstatus & isa::kMstatusMie)) {
       irq_stop_ = true;
       until_ = 0;
@@ -217,6 +224,13 @@ class Core {
   std::unique_ptr<PerfCounters> perf_;
   CoreState state_ = CoreState::kOff;
   RetireObserver* observer_ = nullptr;
+  /// observer_ != nullptr || hart_.mip != 0 || state_ != kRunning, kept by the only writers of the
+  /// three (set_observer, set_irq_lines, set_state): run_to_access then takes the general entry
+  /// (which takes an interrupt if MIE is set). One test where there were three.
+  bool general_entry_ = true;
+  void update_entry() {
+    general_entry_ = observer_ != nullptr || hart_.mip != 0 || state_ != CoreState::kRunning;
+  }
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
