@@ -102,15 +102,20 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   return d;
 }
 
-// Cycles a load or store adds beyond its issue cycle (misaligned split, memory latency), and the
-// counts of loads, stores and external accesses; a load's rd feeds the next load-use check.
-[[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
+// The count of a load or store; a load's rd feeds the next load-use check.
+[[gnu::always_inline]] inline void Core::count_access(const isa::DecodedInsn& d, bool is_load) {
   if (is_load) {
     ++stats_.loads;
     hazard_mask_ = d.rd_written | kLoadHazardBit;
   } else {
     ++stats_.stores;
   }
+}
+
+// Cycles a load or store adds beyond its issue cycle (misaligned split, memory latency), and the
+// counts of loads, stores and external accesses.
+[[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
+  count_access(d, is_load);
   // Nothing extra (the common case) unless the access was slower than a cycle or took the memory's
   // slow path, the only one that serves misaligned accesses.
   if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]]
@@ -319,9 +324,14 @@ template <bool kTrace>
     h.npc = next;
     d.exec(h, d);
     h.x[0] = 0;
-    if (blocked_) [[unlikely]]
-      return undo_blocked(pc, cost);
-    cost += data_access_cost(d, true);  // no refund: loads
+    // data_access_cost (no refund: loads), with the blocked test behind the record's: a device
+    // blocks (block(), retry()) only during the memory's slow path, which marks the record.
+    if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]] {
+      if (blocked_) [[unlikely]]
+        return undo_blocked(pc, cost);
+      cost += slow_access_cost(true, record);
+    }
+    count_access(d, true);
   } else {
     h.npc = next;
     uint32_t divisor = 0;

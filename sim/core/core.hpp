@@ -205,6 +205,7 @@ class Core {
   bool icache_hit_again(uint32_t line, uint64_t now);
   uint32_t icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now);
   void count_external(bool is_load, uint32_t cycles);
+  void count_access(const isa::DecodedInsn& d, bool is_load);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   uint32_t slow_access_cost(bool is_load, uint32_t record);
   uint32_t branch_cost();
