@@ -356,19 +356,20 @@ uint64_t Cluster::run_until(uint64_t until) {
     //     is a run alone that executes its access (issued this cycle, before now + 1) and stops in
     //     front of its next one, which issues in a later cycle.
     //     The common cycle, cores alone in different banks, is granted without posting.
-    uint32_t requested = 0, banks = 0;
-    bool same_bank = false;
+    uint32_t requested = 0, banks = 0, shared = 0;  // shared: banks requested twice or more
     for (uint32_t r = tied; r != 0; r &= r - 1) {
       unsigned c = static_cast<unsigned>(std::countr_zero(r));
       uint32_t addr = core_ptrs_[c]->pending_access_addr();
       if (addr - kTcdmBase < kTcdmSize || addr - kTcdmAlias < kTcdmSize) {
         const unsigned b = TcdmInterconnect::bank_of(addr);
+        const uint32_t bank_bit = 1u << b;
         bank_of_core_[c] = static_cast<uint8_t>(b);
-        same_bank |= (banks >> b) & 1u;
-        banks |= 1u << b;
+        shared |= banks & bank_bit;
+        banks |= bank_bit;
         requested |= 1u << c;
       }
     }
+    const bool same_bank = shared != 0;
     // The cores alone, in different banks: all granted, and the group commits with no losers. (The
     // general path below grants such a cycle the same way; folding this one into it costs 0.6%.)
     if (cores_only && !same_bank) [[likely]] {
