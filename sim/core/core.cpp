@@ -223,6 +223,8 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
     case TimingClass::kElw:
       extra += t.elw_cycles - 1;
       stats_.elw += t.elw_cycles - 1;
+      // Its read's latency beyond a cycle is its own, as for any load (not the next access's).
+      if (const uint32_t record = view_.take_access_record(); record != 0) extra += slow_access_cost(true, record);
       break;
     case TimingClass::kSimple:
     case TimingClass::kIllegal:

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core_harness.hpp"
 #include "isa/insn.hpp"
 #include "sim/core/timing.hpp"
 #include "sim/observer.hpp"
@@ -56,6 +57,30 @@ TEST(ElwTiming, EachCompletedElwCostsTheParameter) {
   EXPECT_EQ(a.instructions, b.instructions);
   EXPECT_EQ(a.elw_retired, b.elw_retired);
   EXPECT_EQ(b.elw_bucket - a.elw_bucket, 3 * a.elw_retired);
+}
+
+// p.elw reads a memory (the event unit's, here a RAM) slower than one cycle: its latency beyond the
+// first cycle is p.elw's, as for any load (memory bucket, an external load), not left for the next
+// access to pay.
+TEST(ElwTiming, MemoryLatencyIsTheElwsOwn) {
+  constexpr uint32_t kLatency = 3;
+  test::CoreHarness h({}, kLatency);
+  const uint32_t elw = test::rv::i(8, 1, 6, 3, 0x03);  // p.elw x3, 8(x1)
+  h.poke32(test::CoreHarness::kData + 8, 0x12345678);
+  h.set(1, test::CoreHarness::kData);
+  h.program({elw, test::rv::kEbreak});
+  const uint64_t cycles = h.run();
+  EXPECT_EQ(h.x(3), 0x12345678u);
+  EXPECT_EQ(h.stats().memory, kLatency - 1);
+  EXPECT_EQ(h.stats().ext_loads, 1u);
+  EXPECT_EQ(h.stats().ext_load_cycles, kLatency - 1);
+  EXPECT_EQ(h.stats().elw, sim::TimingParams{}.elw_cycles - 1);
+  EXPECT_EQ(cycles, h.stats().cycles());
+  // The same as a lw followed by the elw's own extra cycles.
+  test::CoreHarness g({}, kLatency);
+  g.set(1, test::CoreHarness::kData);
+  g.program({test::rv::lw(3, 1, 8), test::rv::kEbreak});
+  EXPECT_EQ(cycles, g.run() + (sim::TimingParams{}.elw_cycles - 1));
 }
 
 TEST(ElwTiming, CyclesBelowOneAreRefused) {
