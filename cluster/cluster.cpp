@@ -161,14 +161,12 @@ template <bool kAtAccess>
   current_ = nullptr;
   const uint32_t bit = 1u << c;
   if (at != sim::Core::kNotAtAccess) [[likely]] {  // running, in front of an access: settle(c) in short
-    if constexpr (!kAtAccess) {
+    if constexpr (!kAtAccess) {  // (a resumed lone run may have been filed by run_until's settle)
       at_access_ |= bit;
       need_ &= ~bit;
+      cal_.remove(c);
     }
-    if constexpr (kAtAccess)
-      cal_.insert(c, at, now_);
-    else
-      cal_.move(c, at, now_);  // (a core at an access is in the calendar)
+    cal_.insert(c, at, now_);  // (a core at an access is in the calendar)
     return;
   }
   at_access_ &= ~bit;

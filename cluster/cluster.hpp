@@ -259,28 +259,6 @@ class Cluster {
       const unsigned s = static_cast<unsigned>(at[c] % kSlots);
       if ((slot[s] &= ~bit) == 0) occupied &= ~(uint64_t{1} << s);
     }
-    /// remove(c) then insert(c, t, now), in one pass. kMember: c is known to be a member, so the
-    /// test is skipped (were it not one, taking it out of its slot would clear a bit already clear).
-    template <bool kMember = false>
-    void move(unsigned c, uint64_t t, uint64_t now) {
-      const uint32_t bit = 1u << c;
-      if (kMember || (members & bit)) {  // take it out of where it is filed
-        if (far & bit) {
-          far &= ~bit;
-        } else {
-          const unsigned s = static_cast<unsigned>(at[c] % kSlots);
-          if ((slot[s] &= ~bit) == 0) occupied &= ~(uint64_t{1} << s);
-        }
-      }
-      members |= bit;
-      at[c] = t;
-      if (t - now >= kSlots) {
-        far |= bit;
-        return;
-      }
-      slot[t % kSlots] |= bit;
-      occupied |= uint64_t{1} << (t % kSlots);
-    }
     /// Takes each of `cores` out of the calendar (those that are in it).
     void remove_each(uint32_t cores) {
       for (uint32_t m = cores; m != 0; m &= m - 1) remove(static_cast<unsigned>(__builtin_ctz(m)));
