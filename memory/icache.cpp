@@ -27,10 +27,7 @@ void ICache::flush() {
 
 void ICache::drop_shortcuts() {
   for (ShortcutTable& t : tables_)
-    for (Shortcut& s : t) {
-      s.settle();
-      s = Shortcut{};
-    }
+    for (Shortcut& s : t) s.release();
 }
 
 uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {

@@ -80,6 +80,11 @@ class ICache {
     void settle() {
       if (age != nullptr) *age = std::max(*age, pending);
     }
+    /// Applies what the entry holds back and empties it.
+    void release() {
+      settle();
+      *this = Shortcut{};
+    }
   };
   static constexpr unsigned kShortcutLines = 16;  ///< 256 bytes of code with 16-byte lines: a kernel's loop nest
   using ShortcutTable = std::array<Shortcut, kShortcutLines>;
@@ -92,8 +97,7 @@ class ICache {
   /// fetch() for a fetcher whose table missed: the line takes its entry `s` of the table (what s held
   /// back is applied first), filed there if the lookup hit a ready line. Returns the stall cycles.
   uint32_t fetch_and_file(Shortcut& s, uint32_t pc, uint64_t now) {
-    s.settle();
-    s = Shortcut{};
+    s.release();
     const uint32_t stall = fetch(pc, now);  // (a refill empties every table, s too)
     if (last_hit_ != nullptr) s = {pc >> line_shift_, last_hit_, now};
     return stall;
