@@ -112,15 +112,20 @@ const isa::DecodedInsn& Core::fetch_slow(uint32_t pc) {
   }
 }
 
+// What the access record says the last access cost beyond its cycle: nothing (the common case)
+// unless it was slower than a cycle or took the memory's slow path, the only one that serves
+// misaligned accesses.
+[[gnu::always_inline]] inline uint32_t Core::access_record_cost(bool is_load) {
+  if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]]
+    return slow_access_cost(is_load, record);
+  return 0;
+}
+
 // Cycles a load or store adds beyond its issue cycle (misaligned split, memory latency), and the
 // counts of loads, stores and external accesses.
 [[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
   count_access(d, is_load);
-  // Nothing extra (the common case) unless the access was slower than a cycle or took the memory's
-  // slow path, the only one that serves misaligned accesses.
-  if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]]
-    return slow_access_cost(is_load, record);
-  return 0;
+  return access_record_cost(is_load);
 }
 
 // The uncommon part of data_access_cost: memory latency beyond a cycle, a misaligned access.
@@ -224,7 +229,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       extra += t.elw_cycles - 1;
       stats_.elw += t.elw_cycles - 1;
       // Its read's latency beyond a cycle is its own, as for any load (not the next access's).
-      if (const uint32_t record = view_.take_access_record(); record != 0) extra += slow_access_cost(true, record);
+      extra += access_record_cost(true);
       break;
     case TimingClass::kSimple:
     case TimingClass::kIllegal:

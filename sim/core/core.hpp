@@ -87,7 +87,8 @@ class Core {
     observer_ = o;
     update_entry();
   }
-  /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra).
+  /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra); each
+  /// call attaches a new shortcut table to it.
   void set_icache(memory::ICache* c) {
     icache_ = c;
     icache_line_ = ~0u;
@@ -207,6 +208,7 @@ class Core {
   void count_external(bool is_load, uint32_t cycles);
   void count_access(const isa::DecodedInsn& d, bool is_load);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
+  uint32_t access_record_cost(bool is_load);
   uint32_t slow_access_cost(bool is_load, uint32_t record);
   uint32_t branch_cost();
   uint32_t undo_blocked(uint32_t pc, uint32_t cost);
