@@ -3,6 +3,8 @@
 // and the rd == rs1 order (the loaded value wins; see isa/xpulpv2_mem.cpp).
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "tests/unit/core_harness.hpp"
 
 namespace gap8::test {
@@ -155,6 +157,39 @@ TEST(XpulpMem, Stores) {
   EXPECT_EQ(h.x(6), D + 0x3C);
   EXPECT_EQ(h.x(5), D + 0x20);
   EXPECT_EQ(h.x(4), 0x10u);  // rs3 is a source, never written
+}
+
+TEST(XpulpMem, RunFromAccessGoesOnAsRunToAccessWould) {
+  // The scheduler lets a core go from in front of its access with run_from_access, which executes
+  // that access untested: the same stops, addresses, cycles and registers as run_to_access.
+  auto walk = [](bool from_access) {
+    CoreHarness h;
+    h.program({lw(5, 10, 12), ld_pi(kW, 7, 10, 4), rv::addi(8, 5, 1), st_rrpi(kH, 14, 12, 11), sw(7, 12, 0),
+               kEbreak});
+    h.poke32(D + 12, 0x1234);
+    h.poke32(D, 0x5678);
+    h.core().reset(CoreHarness::kBase);
+    h.set(10, D);
+    h.set(11, 0x40);
+    h.set(12, D + 0x100);
+    h.set(14, 0x5A);
+    std::vector<uint64_t> trace;
+    uint64_t at = h.core().run_to_access(1000, 0);
+    while (at != sim::Core::kNotAtAccess) {
+      trace.push_back(at);
+      trace.push_back(h.core().pending_access_addr());
+      at = from_access ? h.core().run_from_access(1000, at + 1) : h.core().run_to_access(1000, at + 1);
+    }
+    for (unsigned r : {5u, 7u, 8u, 10u, 12u}) trace.push_back(h.x(r));
+    trace.push_back(h.core().cycle());
+    trace.push_back(h.peek32(D + 0x140));
+    return trace;
+  };
+  const std::vector<uint64_t> plain = walk(false);
+  EXPECT_EQ(walk(true), plain);
+  ASSERT_EQ(plain.size(), 2 * 4 + 7u);  // four accesses stopped in front of
+  EXPECT_EQ(plain[8], 0x1234u);          // x5: the first load
+  EXPECT_EQ(plain[14], 0x5678u);         // the last store: the post-increment load's value
 }
 
 TEST(XpulpMem, StoreOfTheBaseRegisterStoresTheOldValue) {
