@@ -64,10 +64,42 @@ std::string HyperRamRegisters::no_register(uint32_t word) {
 // ---------------------------------------------------------------------------------------------
 // HyperFlash
 
-uint8_t* HyperFlash::at(uint64_t off, uint64_t n) {
-  if (off + n > size_) return nullptr;
-  if (data_.size() < off + n) data_.resize(off + n, 0xFF);  // erased flash reads 0xFF
-  return data_.data() + off;
+HyperFlash::HyperFlash(uint32_t size, const FlashTiming& timing)
+    : size_(size), timing_(timing), inverted_(size), vcr_(timing.vcr) {
+  inverted_.only_written(0, 0);  // nothing yet: written() widens the range
+}
+
+void HyperFlash::written(uint64_t off, uint64_t n) {
+  if (n == 0) return;
+  written_lo_ = std::min(written_lo_, off);
+  written_hi_ = std::max(written_hi_, off + n);
+  inverted_.only_written(written_lo_, written_hi_);
+}
+
+bool HyperFlash::copy_out(uint64_t off, uint8_t* dst, uint64_t n) const {
+  if (!contains(off, n)) return false;
+  const uint8_t* src = inverted_.data() + off;
+  for (uint64_t i = 0; i < n; ++i) dst[i] = static_cast<uint8_t>(~src[i]);
+  return true;
+}
+
+bool HyperFlash::store(uint64_t off, const uint8_t* src, uint64_t n) {
+  if (!contains(off, n)) return false;
+  written(off, n);
+  uint8_t* dst = inverted_.data() + off;
+  for (uint64_t i = 0; i < n; ++i) dst[i] = static_cast<uint8_t>(~src[i]);
+  return true;
+}
+
+bool HyperFlash::fill(uint64_t off, uint8_t value, uint64_t n) {
+  if (!contains(off, n)) return false;
+  if (value == 0xFF) {
+    erase(off, n);
+    return true;
+  }
+  written(off, n);
+  std::memset(inverted_.data() + off, static_cast<uint8_t>(~value), n);
+  return true;
 }
 
 const char* HyperFlash::state_name() const {
@@ -85,10 +117,9 @@ const char* HyperFlash::state_name() const {
 }
 
 void HyperFlash::erase(uint64_t off, uint64_t n) {
-  // Bytes beyond the allocated part are erased already.
-  if (off >= data_.size()) return;
-  uint64_t end = std::min<uint64_t>(off + n, data_.size());
-  std::memset(data_.data() + off, 0xFF, end - off);
+  // Only the bytes that may have been written are not erased already.
+  uint64_t lo = std::max(off, written_lo_), hi = std::min(off + n, written_hi_);
+  if (lo < hi) std::memset(inverted_.data() + lo, 0, hi - lo);
 }
 
 std::string HyperFlash::program(uint32_t off, const uint8_t* data, uint32_t n, uint64_t ps) {
@@ -96,12 +127,13 @@ std::string HyperFlash::program(uint32_t off, const uint8_t* data, uint32_t n, u
   if (n > line || off / line != (off + n - 1) / line)
     return fmt::format("program burst of {} bytes at flash offset 0x{:x} crosses a {}-byte line (the SDK splits "
                        "programming at {}-byte boundaries)", n, off, line, line);
-  uint8_t* dst = at(off, n);
-  if (dst == nullptr) return fmt::format("program burst beyond the {} MB HyperFlash", size_ >> 20);
+  if (!contains(off, n)) return fmt::format("program burst beyond the {} MB HyperFlash", size_ >> 20);
+  written(off, n);
+  uint8_t* dst = inverted_.data() + off;  // ~value
   bool raise = false;
   for (uint32_t i = 0; i < n; ++i) {
-    raise |= (data[i] & ~dst[i]) != 0;
-    dst[i] &= data[i];  // programming only clears bits
+    raise |= (data[i] & dst[i]) != 0;  // a bit asked to go 0 -> 1
+    dst[i] |= static_cast<uint8_t>(~data[i]);  // programming only clears bits: new = old AND data
   }
   if (raise) errors_ |= kProgramError;
   busy_until_ = ps + timing_.program_ps;
@@ -202,9 +234,7 @@ std::string HyperFlash::read(uint32_t off, uint8_t* dst, uint32_t n, uint64_t ps
   if (busy(ps))
     return fmt::format("read of the flash array while it is busy (program/erase until {} ps): poll the status "
                        "register (70@555, then a read) until DRB (bit 7) is 1", busy_until_);
-  const uint8_t* src = at(off, n);
-  if (src == nullptr) return fmt::format("read beyond the {} MB HyperFlash", size_ >> 20);
-  std::memcpy(dst, src, n);
+  if (!copy_out(off, dst, n)) return fmt::format("read beyond the {} MB HyperFlash", size_ >> 20);
   return "";
 }
 

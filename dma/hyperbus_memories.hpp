@@ -40,12 +40,18 @@
 // Busy times (FlashTiming, UdmaConfig): program 475 us and sector erase 930 ms are the typical
 // figures the SDK driver quotes ("Typical buffer programming time is 475us", "Typical sector erase
 // time is 930ms"); chip erase 256 x 930 ms [U].
+//
+// The array is kept inverted (stored byte = ~value) in a memory::ZeroedArray: its untouched pages
+// read as zero, that is as erased 0xFF, so a 64 MB flash costs only the pages a program loads,
+// programs or reads (memory/zeroed_array.hpp), and the array clears only the range that was written
+// when it goes.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <vector>
+
+#include "memory/zeroed_array.hpp"
 
 namespace gap8::dma {
 
@@ -84,16 +90,20 @@ struct FlashTiming {
 class HyperFlash {
  public:
   static constexpr uint16_t kReady = 0x80, kEraseError = 0x20, kProgramError = 0x10;
-  HyperFlash(uint32_t size, const FlashTiming& timing) : size_(size), timing_(timing), vcr_(timing.vcr) {}
+  HyperFlash(uint32_t size, const FlashTiming& timing);
 
   uint32_t size() const { return size_; }
-  /// The array bytes [off, off + n), allocated (erased, 0xFF) up to there; nullptr beyond the flash.
-  uint8_t* at(uint64_t off, uint64_t n);
-  /// The whole array (allocates all of it).
-  std::vector<uint8_t>& bytes() {
-    at(0, size_);
-    return data_;
-  }
+  /// Whether [off, off + n) lies in the array.
+  bool contains(uint64_t off, uint64_t n) const { return off + n <= size_ && off + n >= off; }
+  /// The array byte at off (off < size()).
+  uint8_t byte(uint64_t off) const { return static_cast<uint8_t>(~inverted_[off]); }
+  /// Copies the array bytes [off, off + n) to dst; false (dst untouched) beyond the flash.
+  bool copy_out(uint64_t off, uint8_t* dst, uint64_t n) const;
+  /// Sets the array bytes [off, off + n) to src's, as a flash programmer or the loader does (no
+  /// command, no busy time, bits may go 0 -> 1); false (nothing changed) beyond the flash.
+  bool store(uint64_t off, const uint8_t* src, uint64_t n);
+  /// Sets the array bytes [off, off + n) to value; false (nothing changed) beyond the flash.
+  bool fill(uint64_t off, uint8_t value, uint64_t n);
 
   /// A write burst of n bytes at byte offset off, ending at time ps: a command cycle or the data of
   /// a program command. Returns "" or why it is not a valid operation (then nothing changes).
@@ -116,10 +126,13 @@ class HyperFlash {
   enum class ReadMode { kArray, kStatus, kVcr };
   std::string program(uint32_t off, const uint8_t* data, uint32_t n, uint64_t ps);
   void erase(uint64_t off, uint64_t n);
+  /// [off, off + n) may now hold non-erased bytes (the range the array clears when it goes).
+  void written(uint64_t off, uint64_t n);
 
   uint32_t size_;
   FlashTiming timing_;
-  std::vector<uint8_t> data_;  ///< grows on demand: untouched flash reads 0xFF
+  memory::ZeroedArray<uint8_t> inverted_;  ///< ~value per byte: all zero is all erased (0xFF)
+  uint64_t written_lo_ = UINT64_MAX, written_hi_ = 0;  ///< the bytes that may be non-erased
   State state_ = State::kArray;
   ReadMode read_mode_ = ReadMode::kArray;
   uint64_t busy_until_ = 0;

@@ -51,10 +51,12 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
     : config_(config),
       l2_(l2),
       l2_base_(l2_base),
+      hyperram_(config.hyperram_size),
       ram_regs_(config.hyperram_id0, config.hyperram_id1, config.hyperram_cr0, config.hyperram_cr1),
       ram_reset_latency_clk_(HyperRamRegisters::latency_of(config.hyperram_cr0)),
       flash_(config.hyperflash_size, config.flash),
       i2c_{I2cStream(config.himax_mclk_khz), I2cStream(config.himax_mclk_khz)} {
+  hyperram_.only_written(0, 0);  // nothing yet: hyperram_written() widens the range
   if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
       !(config_.hyper_max_mhz > 0))
     throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
@@ -68,10 +70,11 @@ void Udma::set_soc_mhz(double soc_mhz) {
   hyper_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / bus_mhz));
 }
 
-void Udma::ensure_memories() {
-  // Allocated on first use: most programs never touch L3. The flash grows on demand (HyperFlash::at):
-  // filling 64 MB with 0xFF costs a noticeable part of a PULP-Dronet run, which uses a few KB of it.
-  if (hyperram_.empty()) hyperram_.assign(config_.hyperram_size, 0);
+void Udma::hyperram_written(uint64_t off, uint64_t n) {
+  if (n == 0) return;
+  hyperram_lo_ = std::min(hyperram_lo_, off);
+  hyperram_hi_ = std::max(hyperram_hi_, off + n);
+  hyperram_.only_written(hyperram_lo_, hyperram_hi_);
 }
 
 void Udma::load_uart_input(const std::string& path) {
@@ -141,24 +144,23 @@ std::string Udma::stalled_transfers() const {
 
 void Udma::load_flash(const std::string& path) {
   std::string bytes = sim::read_file(path, "flash image");
-  uint8_t* dst = flash_.at(0, bytes.size());
-  if (dst == nullptr)
+  if (!flash_.store(0, reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()))
     throw BadInputError(fmt::format("flash image {} has {} bytes; the HyperFlash holds {}", path, bytes.size(),
                                          config_.hyperflash_size));
-  std::memcpy(dst, bytes.data(), bytes.size());
 }
 
 bool Udma::load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, uint32_t memsz) {
   if (paddr < kL3LoadBase) return false;
   uint64_t ext = paddr - kL3LoadBase;
-  uint8_t* dst = nullptr;
-  if (ext + memsz <= config_.hyperram_size)
-    dst = hyperram().data() + ext;
-  else if (ext >= kFlashBase)
-    dst = flash_.at(ext - kFlashBase, memsz);
-  if (dst == nullptr) return false;
-  std::memcpy(dst, data, filesz);
-  std::memset(dst + filesz, 0, memsz - filesz);
+  if (ext + memsz <= config_.hyperram_size) {
+    hyperram_written(ext, memsz);
+    std::memcpy(hyperram_.data() + ext, data, filesz);
+    std::memset(hyperram_.data() + ext + filesz, 0, memsz - filesz);
+    return true;
+  }
+  if (ext < kFlashBase || !flash_.contains(ext - kFlashBase, memsz)) return false;
+  flash_.store(ext - kFlashBase, data, filesz);
+  flash_.fill(ext - kFlashBase + filesz, 0, memsz - filesz);
   return true;
 }
 
@@ -250,13 +252,10 @@ void Udma::spim_data(unsigned i, const uint8_t* p, size_t n) {
 
 uint8_t* Udma::ext_memory(unsigned p, unsigned rx_tx, const Transfer& t) {
   if (p == kHyper) {
-    ensure_memories();
-    if (t.ext >= kFlashBase) {
-      uint64_t off = t.ext - kFlashBase;
-      uint8_t* f = flash_.at(off, t.size);
-      if (f == nullptr)
+    if (t.ext >= kFlashBase) {  // checked only: the flash's bytes go through HyperFlash::read / write
+      if (!flash_.contains(t.ext - kFlashBase, t.size))
         fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperFlash", config_.hyperflash_size >> 20));
-      return f;
+      return nullptr;
     }
     if (uint64_t{t.ext} + t.size > hyperram_.size())
       fault(p, rx_tx, t, t.start_ps, fmt::format("beyond the {} MB HyperRAM", hyperram_.size() >> 20));
@@ -533,6 +532,7 @@ void Udma::hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2) {
     std::memmove(l2, far, t.size);
     l2_.note_store(t.saddr - l2_base_, t.size);
   } else {
+    hyperram_written(t.ext, t.size);
     std::memmove(far, l2, t.size);
   }
 }

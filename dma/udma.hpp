@@ -92,6 +92,7 @@
 #include "dma/udma_streams.hpp"
 #include "memory/device.hpp"
 #include "memory/ram.hpp"
+#include "memory/zeroed_array.hpp"
 
 namespace gap8::dma {
 
@@ -174,13 +175,10 @@ class Udma final : public memory::Device {
   /// Ends every transfer whose end is <= ps (moves its data, raises its event, starts the next).
   void advance(uint64_t ps);
 
-  std::vector<uint8_t>& hyperram() {
-    ensure_memories();
-    return hyperram_;
-  }
-  /// The whole flash (64 MB, erased bytes 0xFF): allocates all of it.
-  std::vector<uint8_t>& hyperflash() { return flash_.bytes(); }
+  /// The HyperRAM's bytes (config hyperram_size of them; untouched ones are 0).
+  const uint8_t* hyperram() const { return hyperram_.data(); }
   HyperFlash& flash() { return flash_; }
+  const HyperFlash& flash() const { return flash_; }
   const HyperRamRegisters& hyperram_registers() const { return ram_regs_; }
   /// Loads a file at the start of the HyperFlash; throws NoInputError if it cannot be read,
   /// BadInputError if it is larger than the flash.
@@ -235,7 +233,8 @@ class Udma final : public memory::Device {
     uint64_t bus_free_ps = 0;
   };
 
-  void ensure_memories();
+  /// HyperRAM bytes [off, off + n) may now be non-zero (the range the array clears when it goes).
+  void hyperram_written(uint64_t off, uint64_t n);
   void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
   /// CPI: the frame a transfer that may start at `from` takes, or none yet (end_ps UINT64_MAX).
@@ -248,6 +247,8 @@ class Udma final : public memory::Device {
   void hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2);
   void complete(unsigned p, unsigned rx_tx);
   static void account(unsigned p, const Transfer& t, uint64_t bytes, uint64_t busy_ps, Stats& s);
+  /// The far end of a HyperRAM or L2-copy transfer (a fault if it is outside the memory); for the
+  /// HyperFlash a check only (nullptr): its bytes go through HyperFlash::read / write.
   uint8_t* ext_memory(unsigned p, unsigned rx_tx, const Transfer& t);
   [[noreturn]] void fault(unsigned p, unsigned rx_tx, const Transfer& t, uint64_t now, const std::string& why) const;
   [[noreturn]] void unmodelled(uint32_t offset, unsigned size, bool write) const;
@@ -259,7 +260,10 @@ class Udma final : public memory::Device {
   uint64_t hyper_period_ps_ = 0;
   std::array<Periph, kPeriphs> periph_{};
   uint32_t clock_gate_ = 0, event_in_ = 0;
-  std::vector<uint8_t> hyperram_;
+  /// A ZeroedArray (memory/zeroed_array.hpp): only the pages a program touches cost anything, and
+  /// only the range written is cleared when it goes.
+  memory::ZeroedArray<uint8_t> hyperram_;
+  uint64_t hyperram_lo_ = UINT64_MAX, hyperram_hi_ = 0;  ///< the bytes that may be non-zero
   HyperRamRegisters ram_regs_;
   unsigned ram_reset_latency_clk_;  ///< CR0's latency at reset: hyper_latency_clk applies to it
   HyperFlash flash_;

@@ -77,7 +77,9 @@ void* ZeroedPages::acquire(size_t bytes, size_t& body) {
 
 void ZeroedPages::release(void* block, size_t body) {
 #ifdef GAP8SIM_ASAN
-  ASAN_UNPOISON_MEMORY_REGION(block, body);  // the shadow of these addresses, for their next use
+  // The shadow of these addresses, for their next use: only the end of the last page is poisoned
+  // (acquire), and unpoisoning the whole body would write a shadow byte for every 8 bytes of it.
+  ASAN_UNPOISON_MEMORY_REGION(static_cast<unsigned char*>(block) + body - page_size(), page_size());
 #endif
   {
     Pool& p = pool();

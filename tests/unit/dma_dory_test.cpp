@@ -51,12 +51,33 @@ TEST(UdmaL3Window, SegmentsLandInHyperRamAndHyperFlash) {
   EXPECT_EQ(u.hyperram()[0x103], 4);
   EXPECT_EQ(u.hyperram()[0x104], 0);  // memsz past filesz is zero
   EXPECT_TRUE(u.load_segment(Udma::kL3LoadBase + Udma::kFlashBase + 16, data, 4, 4));
-  EXPECT_EQ(u.hyperflash()[16], 1);
-  EXPECT_EQ(u.hyperflash()[20], 0xFF);  // the rest stays erased
+  EXPECT_EQ(u.flash().byte(16), 1);
+  EXPECT_EQ(u.flash().byte(20), 0xFF);  // the rest stays erased
   // Outside both memories (below the window, the gap after the 8 MB HyperRAM, past the flash).
   EXPECT_FALSE(u.load_segment(0x1C000000, data, 4, 4));
   EXPECT_FALSE(u.load_segment(Udma::kL3LoadBase + (8u << 20) - 2, data, 4, 4));
   EXPECT_FALSE(u.load_segment(Udma::kL3LoadBase + Udma::kFlashBase + (64u << 20) - 2, data, 4, 4));
+}
+
+TEST(UdmaL3Window, AUdmaOnReusedPagesHoldsNothingOfTheLastOne) {
+  memory::Ram l2{"L2", 4096};
+  const uint8_t data[4] = {1, 2, 3, 4};
+  const uint32_t ram_end = (8u << 20) - 4, flash_end = (64u << 20) - 4;
+  {
+    Udma u(UdmaConfig{}, l2, kL2, 50.0);
+    ASSERT_TRUE(u.load_segment(Udma::kL3LoadBase + ram_end, data, 4, 4));
+    ASSERT_TRUE(u.load_segment(Udma::kL3LoadBase + Udma::kFlashBase + flash_end, data, 4, 4));
+    ASSERT_TRUE(u.load_segment(Udma::kL3LoadBase + Udma::kFlashBase + 64, data, 2, 4));
+    EXPECT_EQ(u.hyperram()[ram_end + 3], 4);
+    EXPECT_EQ(u.flash().byte(flash_end + 3), 4);
+    EXPECT_EQ(u.flash().byte(64 + 3), 0);  // memsz past filesz is zero in the flash too
+  }  // the memories' pages go back to the pool (memory/zeroed_array.hpp)
+  Udma u(UdmaConfig{}, l2, kL2, 50.0);
+  for (uint32_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(u.hyperram()[ram_end + i], 0) << i;
+    EXPECT_EQ(u.flash().byte(flash_end + i), 0xFF) << i;
+    EXPECT_EQ(u.flash().byte(64 + i), 0xFF) << i;
+  }
 }
 
 }  // namespace

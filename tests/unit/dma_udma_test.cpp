@@ -51,7 +51,8 @@ TEST(Udma, HyperRamRoundTripAndDuration) {
 
 TEST(Udma, FlashAtMbr1AndTwoQueuedPerChannel) {
   Fixture f;
-  f.u.hyperflash()[10] = 0xAB;
+  const uint8_t ab = 0xAB;
+  ASSERT_TRUE(f.u.flash().store(10, &ab, 1));
   f.start(kRx, kL2, 16, Udma::kFlashBase + 10);
   f.start(kRx, kL2 + 16, 16, Udma::kFlashBase + 10);
   EXPECT_EQ(f.u.read(kRx + 0x8, 4, f.fc) & (3u << 4), 3u << 4);  // pending + shadow

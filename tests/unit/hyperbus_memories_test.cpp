@@ -46,7 +46,7 @@ TEST(HyperFlash, ProgramClearsBitsAndIsBusyForTheProgramTime) {
   Flash t;
   EXPECT_EQ(t.status(), HyperFlash::kReady);
   ASSERT_EQ(t.program(0x1000, {0xF0, 0x0F, 0x55}), "");
-  EXPECT_EQ(t.f.at(0x1000, 3)[0], 0xF0);
+  EXPECT_EQ(t.f.byte(0x1000), 0xF0);
   EXPECT_EQ(t.status(), 0);  // DRB = 0: busy
   uint8_t b[4];
   EXPECT_NE(t.f.read(0x1000, b, 4, t.now), "");  // the array while busy
@@ -58,9 +58,9 @@ TEST(HyperFlash, ProgramClearsBitsAndIsBusyForTheProgramTime) {
   // 0 -> 1 is not possible: the bits stay 0, PSB reports the failure, 71 clears it.
   ASSERT_EQ(t.program(0x1000, {0xFF, 0xFF, 0x00}), "");
   t.now += t.timing.program_ps;
-  EXPECT_EQ(t.f.at(0x1000, 3)[0], 0xF0);
-  EXPECT_EQ(t.f.at(0x1000, 3)[1], 0x0F);
-  EXPECT_EQ(t.f.at(0x1000, 3)[2], 0x00);
+  EXPECT_EQ(t.f.byte(0x1000), 0xF0);
+  EXPECT_EQ(t.f.byte(0x1000 + 1), 0x0F);
+  EXPECT_EQ(t.f.byte(0x1000 + 2), 0x00);
   EXPECT_EQ(t.status(), HyperFlash::kReady | HyperFlash::kProgramError);
   EXPECT_EQ(t.cmd(0x555, 0x71), "");
   EXPECT_EQ(t.status(), HyperFlash::kReady);
@@ -73,40 +73,82 @@ TEST(HyperFlash, ProgramBurstMustStayInsideA512ByteLine) {
   EXPECT_EQ(t.program(0x200, d), "");
   t.now += t.timing.program_ps;
   EXPECT_NE(t.program(0x401, d), "");  // crosses 0x600
-  EXPECT_EQ(t.f.at(0x401, 1)[0], 0xFF);  // nothing written
+  EXPECT_EQ(t.f.byte(0x401), 0xFF);  // nothing written
 }
 
 TEST(HyperFlash, SectorAndChipErase) {
   Flash t;
-  std::memset(t.f.at(0, 3 * t.timing.sector_bytes), 0x11, 3 * t.timing.sector_bytes);
+  ASSERT_TRUE(t.f.fill(0, 0x11, 3 * t.timing.sector_bytes));
   ASSERT_EQ(t.erase_header(), "");
   ASSERT_EQ(t.cmd((t.timing.sector_bytes + 1234) >> 1, 0x30), "");  // any address in sector 1
   EXPECT_EQ(t.status(), 0);
   t.now += t.timing.sector_erase_ps;
   EXPECT_EQ(t.status(), HyperFlash::kReady);
-  const uint8_t* p = t.f.at(0, 3 * t.timing.sector_bytes);
-  EXPECT_EQ(p[t.timing.sector_bytes - 1], 0x11);
-  EXPECT_EQ(p[t.timing.sector_bytes], 0xFF);
-  EXPECT_EQ(p[2 * t.timing.sector_bytes - 1], 0xFF);
-  EXPECT_EQ(p[2 * t.timing.sector_bytes], 0x11);
+  EXPECT_EQ(t.f.byte(t.timing.sector_bytes - 1), 0x11);
+  EXPECT_EQ(t.f.byte(t.timing.sector_bytes), 0xFF);
+  EXPECT_EQ(t.f.byte(2 * t.timing.sector_bytes - 1), 0xFF);
+  EXPECT_EQ(t.f.byte(2 * t.timing.sector_bytes), 0x11);
   ASSERT_EQ(t.erase_header(), "");
   ASSERT_EQ(t.cmd(0x555, 0x10), "");
   EXPECT_EQ(t.f.busy_until(), t.now + t.timing.chip_erase_ps);
   t.now = t.f.busy_until();
-  p = t.f.at(0, 3 * t.timing.sector_bytes);
-  EXPECT_EQ(p[0], 0xFF);
-  EXPECT_EQ(p[2 * t.timing.sector_bytes], 0xFF);
+  EXPECT_EQ(t.f.byte(0), 0xFF);
+  EXPECT_EQ(t.f.byte(2 * t.timing.sector_bytes), 0xFF);
+  EXPECT_EQ(t.f.byte(3 * t.timing.sector_bytes - 1), 0xFF);
   EXPECT_EQ(t.f.erases(), 2u);
+}
+
+TEST(HyperFlash, StoreCopyOutAndTheBoundsOfTheArray) {
+  Flash t;
+  const uint64_t end = 64u << 20;
+  EXPECT_EQ(t.f.byte(0), 0xFF);
+  EXPECT_EQ(t.f.byte(end - 1), 0xFF);  // the last byte: erased without being touched
+  const uint8_t d[3] = {0x00, 0x5A, 0xFF};
+  ASSERT_TRUE(t.f.store(end - 3, d, 3));
+  uint8_t b[4] = {1, 1, 1, 1};
+  ASSERT_TRUE(t.f.copy_out(end - 3, b, 3));
+  EXPECT_EQ(b[0], 0x00);
+  EXPECT_EQ(b[1], 0x5A);
+  EXPECT_EQ(b[2], 0xFF);
+  EXPECT_FALSE(t.f.copy_out(end - 3, b, 4));  // one byte past the end: nothing copied
+  EXPECT_EQ(b[3], 1);
+  EXPECT_FALSE(t.f.store(end - 2, d, 3));
+  EXPECT_FALSE(t.f.fill(end, 0, 1));
+  EXPECT_FALSE(t.f.contains(UINT64_MAX, 2));  // no wrap-around
+  EXPECT_EQ(t.f.byte(end - 2), 0x5A);         // unchanged by the refused store
+  // Programming through the commands clears bits of stored data (new = old AND data).
+  ASSERT_EQ(t.program(0x2000, {0x0F}), "");
+  t.now += t.timing.program_ps;
+  EXPECT_EQ(t.f.byte(0x2000), 0x0F);
+}
+
+TEST(HyperFlash, AFlashOnReusedPagesReadsErasedEverywhere) {
+  const uint64_t far = (64u << 20) - 4096;
+  {
+    Flash t;
+    ASSERT_TRUE(t.f.fill(far, 0x00, 4096));
+    ASSERT_EQ(t.program(0x1000, {0x12, 0x34}), "");
+    ASSERT_TRUE(t.f.fill(0x10, 0x00, 1));
+    EXPECT_EQ(t.f.byte(far), 0x00);
+  }  // its pages go back to the pool (memory/zeroed_array.hpp)
+  Flash u;
+  EXPECT_EQ(u.f.byte(far), 0xFF);
+  EXPECT_EQ(u.f.byte(far + 4095), 0xFF);
+  EXPECT_EQ(u.f.byte(0x1000), 0xFF);
+  EXPECT_EQ(u.f.byte(0x10), 0xFF);
+  std::vector<uint8_t> all(8192);
+  ASSERT_TRUE(u.f.copy_out(0, all.data(), all.size()));
+  for (size_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], 0xFF) << i;
 }
 
 TEST(HyperFlash, BadSequencesAreReportedAndChangeNothing) {
   Flash t;
-  std::memset(t.f.at(0, 4096), 0x00, 4096);
+  ASSERT_TRUE(t.f.fill(0, 0x00, 4096));
   // A write burst outside a program command (what a raw uDMA write to the flash is).
   std::vector<uint8_t> d(16, 0xAB);
   std::string e = t.f.write(0x100, d.data(), 16, t.now);
   EXPECT_NE(e.find("outside a program command"), std::string::npos) << e;
-  EXPECT_EQ(t.f.at(0x100, 1)[0], 0x00);
+  EXPECT_EQ(t.f.byte(0x100), 0x00);
   // A 2-byte write that is not a command.
   e = t.cmd(0x123, 0x4242);
   EXPECT_NE(e.find("not a valid HyperFlash command"), std::string::npos) << e;
@@ -119,7 +161,7 @@ TEST(HyperFlash, BadSequencesAreReportedAndChangeNothing) {
   ASSERT_EQ(t.erase_header(), "");
   e = t.cmd(0x555, 0x20);  // neither 10 nor 30
   EXPECT_NE(e, "");
-  EXPECT_EQ(t.f.at(0, 1)[0], 0x00);  // not erased
+  EXPECT_EQ(t.f.byte(0), 0x00);  // not erased
   EXPECT_EQ(t.f.erases(), 0u);
   // Not modelled commands are errors too (ID entry 90, write buffer 25).
   ASSERT_EQ(t.cmd(0x0, 0xF0), "");
@@ -220,7 +262,7 @@ TEST(UdmaHyperRegisters, FlashRegisterSpaceAndRawFlashWritesAreFaults) {
     EXPECT_NE(m.find("uDMA HyperBus TX channel: HyperFlash: write burst of 64 bytes"), std::string::npos) << m;
     EXPECT_NE(m.find("EXT_ADDR 0x01000100"), std::string::npos) << m;
   }
-  EXPECT_EQ(s2.u.flash().at(0x100, 1)[0], 0xFF);
+  EXPECT_EQ(s2.u.flash().byte(0x100), 0xFF);
 }
 
 TEST(UdmaUartRx, BytesFromTheInputAtTheBaudRateThenStuck) {
