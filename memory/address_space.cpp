@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <mutex>
+#include <set>
+#include <string>
 
 namespace gap8 {
 
@@ -18,7 +21,16 @@ UnmappedAccess::UnmappedAccess(uint32_t addr, unsigned size, bool write)
 
 namespace gap8::memory {
 
-AddressSpace::AddressSpace(std::string name) : name_(std::move(name)) {}
+std::string_view window_name(std::string_view name) {
+  static std::mutex mutex;
+  static auto* names = new std::set<std::string, std::less<>>;  // never destroyed: views outlive statics
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = names->find(name);
+  if (it == names->end()) it = names->emplace(name).first;
+  return *it;
+}
+
+AddressSpace::AddressSpace(std::string name) : name_(std::move(name)) { by_base_.reserve(kWindowsReserved); }
 
 AddressSpace::~AddressSpace() {
   if (first_chunk_ <= last_chunk_)
@@ -35,7 +47,7 @@ bool overlaps(uint32_t a, uint32_t asz, uint32_t b, uint32_t bsz) {
 }  // namespace
 
 void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset,
-                           uint32_t latency, std::string name, uint64_t* bank_counts) {
+                           uint32_t latency, std::string_view name, uint64_t* bank_counts) {
   if (uint64_t{offset} + size > ram.size())
     throw std::logic_error(fmt::format("window {} exceeds RAM {}", name, ram.name()));
   Window w;
@@ -45,28 +57,28 @@ void AddressSpace::map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offs
   w.ram = &ram;
   w.ram_offset = offset;
   w.latency = latency;
-  w.name = std::move(name);
+  w.name = window_name(name);
   w.bank_counts = bank_counts != nullptr ? bank_counts : unbanked_counts_;
   w.fast_size = size;
   add(std::move(w));
 }
 
 void AddressSpace::map_ram_timed(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
-                                 std::string name, Device& port) {
-  map_ram(base, size, ram, offset, latency, std::move(name));
+                                 std::string_view name, Device& port) {
+  map_ram(base, size, ram, offset, latency, name);
   Window& w = windows_.back();  // the window just mapped (the chunk table points at it)
   w.fast_size = 0;
   w.timed = &port;
 }
 
 void AddressSpace::map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency,
-                              std::string name) {
+                              std::string_view name) {
   Window w;
   w.base = base;
   w.size = size;
   w.device = &dev;
   w.latency = latency;
-  w.name = std::move(name);
+  w.name = window_name(name);
   add(std::move(w));
 }
 

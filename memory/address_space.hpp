@@ -22,6 +22,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "memory/device.hpp"
@@ -38,7 +39,8 @@ struct Window {
   uint32_t ram_offset = 0; ///< offset of base inside ram (aliases map part of a RAM)
   Device* device = nullptr;
   uint32_t latency = 1;    ///< cycles per access from this view
-  std::string name;
+  /// The window's name, kept once per process for every window of that name (window_name()).
+  std::string_view name;
   const Window* next = nullptr;  ///< the next window starting in the same chunk, by base
   /// Per-bank access counters (word-interleaved banks, bank = (offset >> 2) & 15): the cluster
   /// counts each core's accesses to each TCDM bank here. A RAM window mapped without them counts
@@ -52,6 +54,10 @@ struct Window {
   /// through this device first: the FC's port into the cluster's TCDM interconnect.
   Device* timed = nullptr;
 };
+
+/// The process's one copy of a window name: every SoC names the same few hundred windows, and a
+/// window holds a view of that copy instead of a string of its own. (The names are never freed.)
+std::string_view window_name(std::string_view name);
 
 class AddressSpace {
  public:
@@ -67,12 +73,12 @@ class AddressSpace {
 
   /// Maps [base, base+size) to ram[offset...]. Windows must not overlap.
   void map_ram(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
-               std::string name, uint64_t* bank_counts = nullptr);
-  void map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency, std::string name);
+               std::string_view name, uint64_t* bank_counts = nullptr);
+  void map_device(uint32_t base, uint32_t size, Device& dev, uint32_t latency, std::string_view name);
   /// Maps RAM like map_ram, but the owner's timed accesses go through `port` (Window::timed), which
   /// performs them; the loader, find_ram and the debugger see plain RAM.
   void map_ram_timed(uint32_t base, uint32_t size, Ram& ram, uint32_t offset, uint32_t latency,
-                     std::string name, Device& port);
+                     std::string_view name, Device& port);
 
   /// The window holding addr, or nullptr.
   const Window* find(uint32_t addr) const;
@@ -185,7 +191,8 @@ class AddressSpace {
   /// The windows in the order they were mapped: a deque, so that they stay where they are, a few to
   /// an allocation.
   std::deque<Window> windows_;
-  std::vector<Window*> by_base_;  ///< the same windows, sorted by base
+  std::vector<Window*> by_base_;  ///< the same windows, sorted by base (room for kWindowsReserved)
+  static constexpr size_t kWindowsReserved = 64;  ///< a GAP8 view has fewer: one allocation
   uint64_t unbanked_counts_[16] = {};  ///< the spare bank counters (Window::bank_counts)
   /// Per chunk, the first window by base that overlaps it; nullptr: none. A ZeroedArray: the
   /// table costs nothing until mapped, and GAP8's windows all lie in its first page.

@@ -9,19 +9,26 @@
 
 namespace gap8::memory {
 
+uint32_t ICache::sets_of(const ICacheConfig& cfg) {
+  const uint64_t set_bytes = uint64_t{cfg.line_bytes} * cfg.ways;
+  return set_bytes == 0 || cfg.size_bytes % set_bytes != 0 ? 0 : static_cast<uint32_t>(cfg.size_bytes / set_bytes);
+}
+
 ICache::ICache(std::string name, const ICacheConfig& cfg)
-    : name_(std::move(name)), cfg_(cfg), enabled_(cfg.enabled_at_reset) {
+    : name_(std::move(name)),
+      cfg_(cfg),
+      sets_(sets_of(cfg)),
+      lines_(static_cast<size_t>(sets_) * cfg.ways),
+      enabled_(cfg.enabled_at_reset) {
   if (!std::has_single_bit(cfg.line_bytes) || cfg.ways == 0 || cfg.size_bytes % (cfg.line_bytes * cfg.ways) != 0)
     throw std::invalid_argument(name_ + ": line size must be a power of two and size a multiple of line*ways");
   line_shift_ = static_cast<unsigned>(std::countr_zero(cfg.line_bytes));
-  sets_ = cfg.size_bytes / (cfg.line_bytes * cfg.ways);
   if (!std::has_single_bit(sets_)) throw std::invalid_argument(name_ + ": the number of sets must be a power of two");
-  lines_.resize(static_cast<size_t>(sets_) * cfg.ways);
   mru_.resize(sets_, 0);
 }
 
 void ICache::flush() {
-  for (Line& l : lines_) l.valid = false;
+  for (size_t i = 0; i < lines_.size(); ++i) lines_[i].valid = false;
   drop_shortcuts();
 }
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "memory/device.hpp"
+#include "memory/zeroed_array.hpp"
 
 namespace gap8::memory {
 
@@ -124,6 +125,8 @@ class ICache {
   struct Range {
     uint32_t base, size;
   };
+  /// The sets of a configuration (0 when it is not valid: the constructor then throws).
+  static uint32_t sets_of(const ICacheConfig& cfg);
   uint32_t fetch_slow(uint32_t pc, uint64_t now);
   /// fetch_slow's hit in way `way` of set `set`: ages the line; a refill still under way is waited for.
   uint32_t lookup_hit(uint32_t set, uint32_t way, uint64_t now);
@@ -134,7 +137,8 @@ class ICache {
   ICacheConfig cfg_;
   unsigned line_shift_;
   uint32_t sets_;
-  std::vector<Line> lines_;  ///< sets_ x ways
+  /// sets_ x ways; all zero is all invalid (a ZeroedArray: building a cache clears nothing).
+  ZeroedArray<Line> lines_;
   std::vector<uint8_t> mru_;  ///< per set, the way looked up last: fetch()'s first guess (no effect on results)
   std::vector<Range> ranges_;
   bool enabled_;
