@@ -38,8 +38,10 @@ if(GAP8SIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GAP8SIM_FUZZ)
-  # Everything is instrumented for libFuzzer's coverage; only the fuzz targets link its main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Everything is instrumented for libFuzzer's coverage but building a SoC (the same for every
+  # input: tests/fuzz/coverage_ignorelist.txt); only the fuzz targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
 endif()
 
 configure_file(sim/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/version.hpp @ONLY)

@@ -5,7 +5,8 @@
 
 #include <algorithm>
 #include <mutex>
-#include <set>
+#include <functional>
+#include <unordered_set>
 #include <string>
 
 namespace gap8 {
@@ -21,9 +22,17 @@ UnmappedAccess::UnmappedAccess(uint32_t addr, unsigned size, bool write)
 
 namespace gap8::memory {
 
+namespace {
+struct NameHash {
+  using is_transparent = void;
+  size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+}  // namespace
+
 std::string_view window_name(std::string_view name) {
   static std::mutex mutex;
-  static auto* names = new std::set<std::string, std::less<>>;  // never destroyed: views outlive statics
+  // Never destroyed: windows in static objects may outlive it. Nodes never move.
+  static auto* names = new std::unordered_set<std::string, NameHash, std::equal_to<>>(512);
   std::lock_guard<std::mutex> lock(mutex);
   auto it = names->find(name);
   if (it == names->end()) it = names->emplace(name).first;
