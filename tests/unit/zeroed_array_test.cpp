@@ -99,10 +99,18 @@ std::vector<uint8_t> dirtying_program(uint32_t status) {
   return code;
 }
 
-std::string elf_image(std::vector<uint8_t> code, uint32_t base) {
+// The L3 load window (dma/udma.hpp): a HyperRAM page near its end and a HyperFlash page high in it.
+constexpr uint32_t kRamOffset = (8u << 20) - 4096, kFlashOffset = 60u << 20;
+
+std::string elf_image(std::vector<uint8_t> code, uint32_t base, bool with_l3 = false) {
   ElfWriter w;
   w.entry = base;
   w.segments.push_back({base, 0, std::move(code), 0});
+  if (with_l3) {
+    w.segments.push_back({dma::Udma::kL3LoadBase + kRamOffset, 0, std::vector<uint8_t>(4096, 0xA5), 0});
+    w.segments.push_back(
+        {dma::Udma::kL3LoadBase + dma::Udma::kFlashBase + kFlashOffset, 0, std::vector<uint8_t>(4096, 0x00), 0});
+  }
   std::vector<uint8_t> image = w.bytes();
   return std::string(image.begin(), image.end());
 }
@@ -119,8 +127,8 @@ struct Outcome {
   uint32_t l2_word, fc_tcdm_word, cl_tcdm_word;
 };
 
-Outcome run(soc::Gap8Soc& s, uint32_t status) {
-  s.load_image("p.elf", elf_image(dirtying_program(status), 0x1C000000));
+Outcome run(soc::Gap8Soc& s, uint32_t status, bool with_l3 = false) {
+  s.load_image("p.elf", elf_image(dirtying_program(status), 0x1C000000, with_l3));
   Outcome o{s.run(100000), s.fc_view().debug_read(0x1C040100, 4), s.fc_view().debug_read(0x1B000100, 4),
             s.fc_view().debug_read(0x10000100, 4)};
   return o;
@@ -139,15 +147,21 @@ TEST(ZeroedArray, ASocBuiltAfterAnotherRanIsAsFresh) {
   {
     soc::Gap8Soc b(quiet());
     EXPECT_EQ(b.l2().data(), first_l2);  // the pages are reused (else the test proves nothing)
-    Outcome other = run(b, 1);
+    Outcome other = run(b, 1, true);
     EXPECT_EQ(other.result.exit_status, 1u);  // its own code, not the first SoC's decodings
     EXPECT_EQ(other.l2_word, 0x5Au + 1u);
+    EXPECT_EQ(b.udma().hyperram()[kRamOffset], 0xA5);       // its L3 data: loaded
+    EXPECT_EQ(b.udma().flash().byte(kFlashOffset), 0x00);
   }
   soc::Gap8Soc c(quiet());
   ASSERT_EQ(c.l2().data(), first_l2);
   EXPECT_TRUE(all_zero(c.l2().data(), c.l2().size()));
   EXPECT_TRUE(all_zero(c.cluster().tcdm().data(), c.cluster().tcdm().size()));
   for (uint32_t a = soc::kFcTcdmBase; a < soc::kFcTcdmBase + soc::kFcTcdmSize; a += 4) ASSERT_EQ(c.fc_view().debug_read(a, 4), 0u) << a;
+  for (uint32_t i = 0; i < 4096; ++i) {  // nothing of the other program's L3 data
+    ASSERT_EQ(c.udma().hyperram()[kRamOffset + i], 0) << i;
+    ASSERT_EQ(c.udma().flash().byte(kFlashOffset + i), 0xFF) << i;
+  }
   Outcome o = run(c, 2);
   EXPECT_EQ(o.result.exit_status, 2u);  // not the other program's decoded first instruction
   EXPECT_EQ(o.result.instructions, ref.result.instructions);
