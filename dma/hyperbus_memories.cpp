@@ -66,14 +66,7 @@ std::string HyperRamRegisters::no_register(uint32_t word) {
 
 HyperFlash::HyperFlash(uint32_t size, const FlashTiming& timing)
     : size_(size), timing_(timing), inverted_(size), vcr_(timing.vcr) {
-  inverted_.only_written(0, 0);  // nothing yet: written() widens the range
-}
-
-void HyperFlash::written(uint64_t off, uint64_t n) {
-  if (n == 0) return;
-  written_lo_ = std::min(written_lo_, off);
-  written_hi_ = std::max(written_hi_, off + n);
-  inverted_.only_written(written_lo_, written_hi_);
+  inverted_.only_written(0, 0);  // nothing yet: each write widens the range
 }
 
 bool HyperFlash::copy_out(uint64_t off, uint8_t* dst, uint64_t n) const {
@@ -85,7 +78,7 @@ bool HyperFlash::copy_out(uint64_t off, uint8_t* dst, uint64_t n) const {
 
 bool HyperFlash::store(uint64_t off, const uint8_t* src, uint64_t n) {
   if (!contains(off, n)) return false;
-  written(off, n);
+  inverted_.widen_written(off, off + n);
   uint8_t* dst = inverted_.data() + off;
   for (uint64_t i = 0; i < n; ++i) dst[i] = static_cast<uint8_t>(~src[i]);
   return true;
@@ -97,7 +90,7 @@ bool HyperFlash::fill(uint64_t off, uint8_t value, uint64_t n) {
     erase(off, n);
     return true;
   }
-  written(off, n);
+  inverted_.widen_written(off, off + n);
   std::memset(inverted_.data() + off, static_cast<uint8_t>(~value), n);
   return true;
 }
@@ -118,7 +111,7 @@ const char* HyperFlash::state_name() const {
 
 void HyperFlash::erase(uint64_t off, uint64_t n) {
   // Only the bytes that may have been written are not erased already.
-  uint64_t lo = std::max(off, written_lo_), hi = std::min(off + n, written_hi_);
+  uint64_t lo = std::max<uint64_t>(off, inverted_.written_first()), hi = std::min<uint64_t>(off + n, inverted_.written_last());
   if (lo < hi) std::memset(inverted_.data() + lo, 0, hi - lo);
 }
 
@@ -128,7 +121,7 @@ std::string HyperFlash::program(uint32_t off, const uint8_t* data, uint32_t n, u
     return fmt::format("program burst of {} bytes at flash offset 0x{:x} crosses a {}-byte line (the SDK splits "
                        "programming at {}-byte boundaries)", n, off, line, line);
   if (!contains(off, n)) return fmt::format("program burst beyond the {} MB HyperFlash", size_ >> 20);
-  written(off, n);
+  inverted_.widen_written(off, off + n);
   uint8_t* dst = inverted_.data() + off;  // ~value
   bool raise = false;
   for (uint32_t i = 0; i < n; ++i) {

@@ -126,13 +126,11 @@ class HyperFlash {
   enum class ReadMode { kArray, kStatus, kVcr };
   std::string program(uint32_t off, const uint8_t* data, uint32_t n, uint64_t ps);
   void erase(uint64_t off, uint64_t n);
-  /// [off, off + n) may now hold non-erased bytes (the range the array clears when it goes).
-  void written(uint64_t off, uint64_t n);
 
   uint32_t size_;
   FlashTiming timing_;
-  memory::ZeroedArray<uint8_t> inverted_;  ///< ~value per byte: all zero is all erased (0xFF)
-  uint64_t written_lo_ = UINT64_MAX, written_hi_ = 0;  ///< the bytes that may be non-erased
+  /// ~value per byte: all zero is all erased (0xFF); its written range: the bytes that may be non-erased
+  memory::ZeroedArray<uint8_t> inverted_;
   State state_ = State::kArray;
   ReadMode read_mode_ = ReadMode::kArray;
   uint64_t busy_until_ = 0;

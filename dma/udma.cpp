@@ -56,7 +56,7 @@ Udma::Udma(const UdmaConfig& config, memory::Ram& l2, uint32_t l2_base, double s
       ram_reset_latency_clk_(HyperRamRegisters::latency_of(config.hyperram_cr0)),
       flash_(config.hyperflash_size, config.flash),
       i2c_{I2cStream(config.himax_mclk_khz), I2cStream(config.himax_mclk_khz)} {
-  hyperram_.only_written(0, 0);  // nothing yet: hyperram_written() widens the range
+  hyperram_.only_written(0, 0);  // nothing yet: each write widens the range
   if (config_.hyper_bytes_per_clk == 0 || config_.hyper_clk_div == 0 || config_.memcpy_bytes_per_cycle == 0 ||
       !(config_.hyper_max_mhz > 0))
     throw std::invalid_argument("UdmaConfig: bandwidths, divider and clocks must be positive");
@@ -68,13 +68,6 @@ void Udma::set_soc_mhz(double soc_mhz) {
   soc_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / soc_mhz));
   double bus_mhz = std::min(soc_mhz / config_.hyper_clk_div, config_.hyper_max_mhz);
   hyper_period_ps_ = static_cast<uint64_t>(std::llround(1e6 / bus_mhz));
-}
-
-void Udma::hyperram_written(uint64_t off, uint64_t n) {
-  if (n == 0) return;
-  hyperram_lo_ = std::min(hyperram_lo_, off);
-  hyperram_hi_ = std::max(hyperram_hi_, off + n);
-  hyperram_.only_written(hyperram_lo_, hyperram_hi_);
 }
 
 void Udma::load_uart_input(const std::string& path) {
@@ -153,7 +146,7 @@ bool Udma::load_segment(uint32_t paddr, const uint8_t* data, uint32_t filesz, ui
   if (paddr < kL3LoadBase) return false;
   uint64_t ext = paddr - kL3LoadBase;
   if (ext + memsz <= config_.hyperram_size) {
-    hyperram_written(ext, memsz);
+    hyperram_.widen_written(ext, ext + memsz);
     std::memcpy(hyperram_.data() + ext, data, filesz);
     std::memset(hyperram_.data() + ext + filesz, 0, memsz - filesz);
     return true;
@@ -532,7 +525,7 @@ void Udma::hyper_complete(unsigned rx_tx, const Transfer& t, uint8_t* l2) {
     std::memmove(l2, far, t.size);
     l2_.note_store(t.saddr - l2_base_, t.size);
   } else {
-    hyperram_written(t.ext, t.size);
+    hyperram_.widen_written(t.ext, uint64_t{t.ext} + t.size);
     std::memmove(far, l2, t.size);
   }
 }

@@ -233,8 +233,6 @@ class Udma final : public memory::Device {
     uint64_t bus_free_ps = 0;
   };
 
-  /// HyperRAM bytes [off, off + n) may now be non-zero (the range the array clears when it goes).
-  void hyperram_written(uint64_t off, uint64_t n);
   void enqueue(unsigned p, unsigned rx_tx, uint64_t now);
   void schedule(unsigned p, unsigned rx_tx, uint64_t now);
   /// CPI: the frame a transfer that may start at `from` takes, or none yet (end_ps UINT64_MAX).
@@ -263,7 +261,6 @@ class Udma final : public memory::Device {
   /// A ZeroedArray (memory/zeroed_array.hpp): only the pages a program touches cost anything, and
   /// only the range written is cleared when it goes.
   memory::ZeroedArray<uint8_t> hyperram_;
-  uint64_t hyperram_lo_ = UINT64_MAX, hyperram_hi_ = 0;  ///< the bytes that may be non-zero
   HyperRamRegisters ram_regs_;
   unsigned ram_reset_latency_clk_;  ///< CR0's latency at reset: hyper_latency_clk applies to it
   HyperFlash flash_;

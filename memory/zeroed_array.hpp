@@ -65,6 +65,19 @@ class ZeroedArray {
     written_last_ = last < size_ ? last : size_;
   }
 
+  /// Widens the range only_written() gave to take in [first, last) too (an empty range is replaced).
+  void widen_written(size_t first, size_t last) {
+    if (first >= last) return;
+    if (written_first_ >= written_last_) {
+      only_written(first, last);
+    } else {
+      only_written(first < written_first_ ? first : written_first_, last > written_last_ ? last : written_last_);
+    }
+  }
+  /// The range that may be non-zero.
+  size_t written_first() const { return written_first_; }
+  size_t written_last() const { return written_last_; }
+
   size_t size() const { return size_; }
   T* data() { return data_; }
   const T* data() const { return data_; }
