@@ -546,15 +546,16 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
     ++(is_load ? stats_.loads : stats_.stores);
   }
   if (b.cross != 0 && icache_ != nullptr) [[unlikely]] {
-    // The first new line here (most superblocks cross one at most), the further ones in
-    // look_up_lines from the entry that starts that line (whose own stall `at` then counts).
-    const Superblock& e = *(&b + b.cross);
+    // The first new line here (most superblocks cross one at most), looked up at the start of its
+    // first instruction; the further ones in look_up_lines from the entry that starts that line.
     const uint32_t jpc = pc + 2u * b.cross;
-    const uint64_t at = h.cycle + cost + b.cycles - e.cycles;
-    if (!icache_hit_again(jpc >> icache_shift_, at - e.own_stall)) [[unlikely]]
+    const uint64_t at = h.cycle + cost + b.cross_cycles;
+    if (!icache_hit_again(jpc >> icache_shift_, at)) [[unlikely]]
       return run_part(d, b, pc, jpc, cost);
-    if (e.cross != 0) [[unlikely]] {
-      if (const uint32_t stop = look_up_lines(e, jpc, at); stop != 0) return run_part(d, b, pc, stop, cost);
+    if (b.flags & Superblock::kCrossesAgain) [[unlikely]] {
+      const Superblock& e = *(&b + b.cross);
+      if (const uint32_t stop = look_up_lines(e, jpc, at + e.own_stall); stop != 0)
+        return run_part(d, b, pc, stop, cost);
     }
   }
   h.cycle += cost + b.cycles;
@@ -638,14 +639,20 @@ template <bool kStopAtMemory>
   uint32_t pc = hart_.pc;
   while (hart_.cycle < until_) {
     const uint32_t off = pc - code_base_;
-    if (off >= code_size_ || code_slots_[off >> 1].exec == nullptr) [[unlikely]] {
-      fetch_slow(pc);  // decodes it (and moves to its window)
+    if (off >= code_size_) [[unlikely]] {
+      fetch_slow(pc);  // decodes it and moves to its window
       if (!sums_ok_) [[unlikely]]
         return loop<false, kStopAtMemory>();
       continue;
     }
     const isa::DecodedInsn& d = code_slots_[off >> 1];
     const Superblock& b = code_sums_[off >> 1];
+    // A summed entry's slot is decoded (a store into code clears the entries of the slots it
+    // clears), so only an instruction that no superblock covers is looked at again.
+    if (b.state != Superblock::kLine && d.exec == nullptr) [[unlikely]] {
+      fetch_slow(pc);  // decodes it
+      continue;
+    }
     if constexpr (kStopAtMemory) {
       if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
         at_access_ = true;

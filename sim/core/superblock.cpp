@@ -137,6 +137,11 @@ void Core::sum_superblock(uint32_t off) {
         e.flags |= after->flags & Superblock::kJalrDepends;
       }
     }
+    if (e.cross != 0) {
+      const Superblock& x = *(&e + e.cross);
+      e.cross_cycles = static_cast<uint16_t>(e.cycles - x.cycles - x.own_stall);
+      if (x.cross != 0) e.flags |= Superblock::kCrossesAgain;
+    }
     e.state = Superblock::kLine;
     after = &e;
     after_insn = &d;

@@ -45,6 +45,8 @@ struct Superblock {
     kEndMask = 24,
     /// Its last instruction leaves a hazard word for the next one (a mul with mul_result_latency > 1).
     kEndsWithHazard = 32,
+    /// The entry at `cross` crosses into a further line (its own `cross` is not 0).
+    kCrossesAgain = 64,
   };
 
   /// Cycles from the start of this instruction to the end of the superblock, without this
@@ -67,7 +69,9 @@ struct Superblock {
   uint8_t own_stall = 0;
   State state = kUnknown;
   uint8_t flags = 0;
-  uint8_t reserved[2] = {};
+  /// Where `cross` is not 0: cycles from this instruction's issue to the start (before its own
+  /// stall) of the instruction at `cross`, the first in the next line.
+  uint16_t cross_cycles = 0;
 
   uint32_t own_load_use() const { return (flags & kOwnLoadUse) ? own_stall : 0u; }
 };
