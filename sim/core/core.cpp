@@ -27,17 +27,6 @@ Core::Core(std::string name, uint32_t hartid, memory::AddressSpace& view,
 
 Core::~Core() = default;
 
-void Core::count_external(bool is_load, uint32_t cycles) {
-  stats_.memory += cycles;
-  if (is_load) {
-    ++stats_.ext_loads;
-    stats_.ext_load_cycles += cycles;
-  } else {
-    ++stats_.ext_stores;
-    stats_.ext_store_cycles += cycles;
-  }
-}
-
 // A refunded store (refund_store()): its device latency is dropped, and the issue cycle and the
 // instruction counts that step_inline adds after this are taken back now, so that they net zero.
 void Core::take_refund(const isa::DecodedInsn& d) {
@@ -133,12 +122,33 @@ bool Core::decode_slot(uint32_t off) {
   }
 }
 
+// An access to a memory slower than a cycle: its extra cycles, counted.
+[[gnu::always_inline]] inline void Core::count_external(bool is_load, uint32_t cycles) {
+  stats_.memory += cycles;
+  if (is_load) {
+    ++stats_.ext_loads;
+    stats_.ext_load_cycles += cycles;
+  } else {
+    ++stats_.ext_stores;
+    stats_.ext_store_cycles += cycles;
+  }
+}
+
+// The cycles a marked access record (not 0) adds: a slower memory's latency here, an access that
+// took the memory's slow path (a misaligned one) in slow_access_cost.
+[[gnu::always_inline]] inline uint32_t Core::record_cost(bool is_load, uint32_t record) {
+  if (record & memory::AddressSpace::kSlowAccess) [[unlikely]]
+    return slow_access_cost(is_load, record);
+  count_external(is_load, record);
+  return record;
+}
+
 // What the access record says the last access cost beyond its cycle: nothing (the common case)
 // unless it was slower than a cycle or took the memory's slow path, the only one that serves
 // misaligned accesses.
 [[gnu::always_inline]] inline uint32_t Core::access_record_cost(bool is_load) {
   if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]]
-    return slow_access_cost(is_load, record);
+    return record_cost(is_load, record);
   return 0;
 }
 
@@ -149,7 +159,8 @@ bool Core::decode_slot(uint32_t off) {
   return access_record_cost(is_load);
 }
 
-// The uncommon part of data_access_cost: memory latency beyond a cycle, a misaligned access.
+// The uncommon part of record_cost: an access that took the memory's slow path (a misaligned one,
+// and its memory latency if any).
 uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
   const isa::Hart& h = hart_;
   const uint32_t mem = record & ~memory::AddressSpace::kSlowAccess;
@@ -399,7 +410,7 @@ template <bool kTrace>
       cost = undo_blocked(pc, cost);
       return false;
     }
-    cost += slow_access_cost(true, record);
+    cost += record_cost(true, record);
   }
   count_access(d, true);
   return true;
@@ -539,7 +550,7 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
     if (const uint32_t record = view_.access_record(); record != 0) [[unlikely]] {
       if (record & memory::AddressSpace::kSlowAccess) return finish_access(d, pc, cost + 1), h.pc;
       view_.take_access_record();  // memory latency alone, as the step counts it
-      cost += slow_access_cost(is_load, record);
+      cost += record_cost(is_load, record);
       if (h.cycle + cost + b.cycles >= until_) [[unlikely]]
         return count_access(d, is_load), run_part(d, b, pc, pc + d.len, cost);
     }

@@ -237,6 +237,7 @@ class Core {
   void count_access(const isa::DecodedInsn& d, bool is_load);
   uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   uint32_t access_record_cost(bool is_load);
+  uint32_t record_cost(bool is_load, uint32_t record);
   uint32_t slow_access_cost(bool is_load, uint32_t record);
   uint32_t branch_cost();
   uint32_t jump_cost(bool depends);
