@@ -23,14 +23,10 @@ uint32_t TcdmInterconnect::arbitrate() {
       if (at_or_after != 0) winner = static_cast<unsigned>(std::countr_zero(at_or_after));
       const uint32_t lost = req & ~(1u << winner);
       losers |= lost;
-      for (uint32_t l = lost; l != 0; l &= l - 1) {
-        ++banks_[b].conflicts;
-        ++requesters_[static_cast<unsigned>(std::countr_zero(l))].conflicts;
-      }
+      banks_[b].conflicts += static_cast<unsigned>(std::popcount(lost));
     }
     next_priority_[b] = static_cast<uint8_t>(winner + 1);
     ++banks_[b].accesses;
-    ++requesters_[winner].accesses;
   }
   busy_banks_ = 0;
   return losers;

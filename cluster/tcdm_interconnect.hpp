@@ -43,7 +43,6 @@ class TcdmInterconnect {
       const unsigned b = bank_of_requester[q];
       next_priority_[b] = static_cast<uint8_t>(q + 1);
       ++banks_[b].accesses;
-      ++requesters_[q].accesses;
     }
   }
   /// Drops the posted requests without arbitrating (a cycle with a single requester).
@@ -52,18 +51,14 @@ class TcdmInterconnect {
     busy_banks_ = 0;
   }
 
-  /// Counted over arbitrated cycles (cycles with two or more requesters); the cluster counts every
-  /// access per core and bank (Cluster::bank_accesses).
+  /// Counted over arbitrated cycles (cycles with two or more requesters). Per requester, the grants
+  /// and losses are arbitrate()'s masks: the cluster counts every access per core and bank
+  /// (Cluster::bank_accesses) and every lost cycle as the core's TCDM-conflict stall.
   struct BankStats {
     uint64_t accesses = 0;
     uint64_t conflicts = 0;  ///< requests that lost (one per losing requester per cycle)
   };
-  struct RequesterStats {
-    uint64_t accesses = 0;
-    uint64_t conflicts = 0;
-  };
   const BankStats& bank_stats(unsigned b) const { return banks_[b]; }
-  const RequesterStats& requester_stats(unsigned r) const { return requesters_[r]; }
   unsigned requesters() const { return nreq_; }
 
  private:
@@ -74,7 +69,6 @@ class TcdmInterconnect {
   std::array<uint8_t, kBanks> next_priority_{};
   uint32_t busy_banks_ = 0;
   std::array<BankStats, kBanks> banks_{};
-  std::array<RequesterStats, kMaxRequesters> requesters_{};
 };
 
 }  // namespace gap8::cluster

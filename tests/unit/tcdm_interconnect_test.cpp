@@ -61,7 +61,6 @@ TEST(TcdmInterconnect, DistinctBanksAreAllGrantedInOneCycle) {
   std::vector<std::vector<Request>> script = {{{0, 0}, {1, 1}, {2, 2}, {3, 15}}};
   EXPECT_EQ(run(x, script), (std::vector<std::string>{"0:0@0", "0:1@1", "0:2@2", "0:3@15"}));
   EXPECT_EQ(x.bank_stats(0).conflicts, 0u);
-  EXPECT_EQ(x.requester_stats(3).accesses, 1u);
 }
 
 TEST(TcdmInterconnect, GrantDistinctIsPostThenArbitrate) {
@@ -89,10 +88,6 @@ TEST(TcdmInterconnect, GrantDistinctIsPostThenArbitrate) {
     EXPECT_EQ(a.bank_stats(bank).accesses, b.bank_stats(bank).accesses) << bank;
     EXPECT_EQ(a.bank_stats(bank).conflicts, b.bank_stats(bank).conflicts) << bank;
   }
-  for (unsigned q = 0; q < 8; ++q) {
-    EXPECT_EQ(a.requester_stats(q).accesses, b.requester_stats(q).accesses) << q;
-    EXPECT_EQ(a.requester_stats(q).conflicts, b.requester_stats(q).conflicts) << q;
-  }
   EXPECT_EQ(log[1], "0:5@3");  // bank 3 last granted 4
   EXPECT_EQ(log[2], "0:3@7");  // bank 7 last granted 7: the pointer wraps
 }
@@ -105,8 +100,7 @@ TEST(TcdmInterconnect, OneBankServesOnePerCycleRoundRobin) {
   EXPECT_EQ(run(x, script), (std::vector<std::string>{"0:0@5", "1:1@5", "2:2@5", "3:3@5"}));
   // Conflicts: 3 losers in cycle 0, 2 in cycle 1, 1 in cycle 2.
   EXPECT_EQ(x.bank_stats(5).conflicts, 6u);
-  EXPECT_EQ(x.requester_stats(3).conflicts, 3u);
-  EXPECT_EQ(x.requester_stats(0).conflicts, 0u);
+  EXPECT_EQ(x.bank_stats(5).accesses, 4u);
 }
 
 TEST(TcdmInterconnect, PriorityPointerMovesPastTheLastWinner) {
