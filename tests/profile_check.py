@@ -86,6 +86,11 @@ fc = [f for f in r["functions"] if f["core"] == "FC"]
 check(sum(f["exclusive_cycles"] for f in fc) == r["total"]["fc_cycles"], "FC functions' exclusive cycles != FC cycles")
 nops = [f for f in fc if f["name"] == "prof_nops"]
 check(bool(nops) and nops[0]["calls"] == 2, "prof_nops: 2 calls")
+# Each call runs its 100 single-cycle instructions inside prof_nops: they and their cycles are its own.
+check(bool(nops) and nops[0]["instructions"] >= 200 and nops[0]["exclusive_cycles"] >= 200,
+      f"prof_nops: its 200 instructions and cycles attributed to it ({nops[0] if nops else None})")
+mains = [f for f in fc if f["name"] == "main"]
+check(bool(mains) and mains[0]["instructions"] > 0, "main: instructions attributed to it")
 
 header = open(rc).readline().strip().split(",")
 check(header[:8] == ["region", "core", "calls", "cycles", "instructions", "ipc", "macs", "mac_per_cycle"] and header[8:] == BUCKETS,

@@ -178,7 +178,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
     uint64_t last_sleep = 0;
     bool started = false;
     const sim::Symbol* cur = nullptr;
-    uint32_t lo = 1, hi = 0;   ///< address range of cur
+    uint32_t lo = 0, hi = 0;   ///< address range [lo, hi) of cur (empty: the first retire looks it up)
     std::vector<const sim::Symbol*> stack;
     std::unordered_map<const sim::Symbol*, FnCounters> fns;
   };
