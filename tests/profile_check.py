@@ -85,12 +85,22 @@ for s in dma["series"]:
 fc = [f for f in r["functions"] if f["core"] == "FC"]
 check(sum(f["exclusive_cycles"] for f in fc) == r["total"]["fc_cycles"], "FC functions' exclusive cycles != FC cycles")
 nops = [f for f in fc if f["name"] == "prof_nops"]
-check(bool(nops) and nops[0]["calls"] == 2, "prof_nops: 2 calls")
+check(bool(nops) and nops[0]["calls"] == 2 and nops[0]["inclusive_cycles"] >= nops[0]["exclusive_cycles"],
+      f"prof_nops: 2 calls (one of them a tail call) holding its own cycles ({nops[0] if nops else None})")
+# prof_nops_tail jumps to prof_nops, which returns for both: the second run of the nops is inside
+# prof_nops_tail's inclusive cycles, and main's frame closes at main's own return.
+tail = [f for f in fc if f["name"] == "prof_nops_tail"]
+check(bool(tail) and tail[0]["calls"] == 1 and tail[0]["inclusive_cycles"] >= 100 + tail[0]["exclusive_cycles"],
+      f"prof_nops_tail: a call whose inclusive cycles hold the warm nops ({tail[0] if tail else None})")
 # Each call runs its 100 single-cycle instructions inside prof_nops: they and their cycles are its own.
 check(bool(nops) and nops[0]["instructions"] >= 200 and nops[0]["exclusive_cycles"] >= 200,
       f"prof_nops: its 200 instructions and cycles attributed to it ({nops[0] if nops else None})")
 mains = [f for f in fc if f["name"] == "main"]
 check(bool(mains) and mains[0]["instructions"] > 0, "main: instructions attributed to it")
+if mains and nops and tail:
+    check(mains[0]["inclusive_cycles"] >= nops[0]["inclusive_cycles"] + mains[0]["exclusive_cycles"],
+          "main's inclusive cycles hold prof_nops' (its frame stayed open until its return)")
+    check(mains[0]["inclusive_cycles"] < r["total"]["fc_cycles"], "main's frame closed at its return")
 
 header = open(rc).readline().strip().split(",")
 check(header[:8] == ["region", "core", "calls", "cycles", "instructions", "ipc", "macs", "mac_per_cycle"] and header[8:] == BUCKETS,

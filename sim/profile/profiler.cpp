@@ -216,18 +216,22 @@ const sim::Symbol* Profiler::function_at(CoreTrack& t, uint32_t pc) {
   return s;
 }
 
-void Profiler::enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now) {
-  t.stack.push_back(fn);
+void Profiler::enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail) {
+  t.stack.push_back({fn, tail});
   FnCounters& f = t.fns[fn];
   ++f.calls;
   if (f.active++ == 0) f.outer_entry = now;
 }
 
+// A return: it leaves the top frame, and the frames below it that tail calls replaced (a function
+// entered by a tail call returns to its caller's caller).
 void Profiler::leave(CoreTrack& t, uint64_t now) {
-  if (t.stack.empty()) return;
-  FnCounters& f = t.fns[t.stack.back()];
-  t.stack.pop_back();
-  if (--f.active == 0) f.inclusive += now - f.outer_entry;
+  for (bool tail = true; tail && !t.stack.empty();) {
+    tail = t.stack.back().tail;
+    FnCounters& f = t.fns[t.stack.back().fn];
+    t.stack.pop_back();
+    if (--f.active == 0) f.inclusive += now - f.outer_entry;
+  }
 }
 
 void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle) {
@@ -265,10 +269,16 @@ void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc
   t.last_cycles = total;
   auto tc = static_cast<sim::TimingClass>(d.timing_class);
   if (tc == sim::TimingClass::kJal || tc == sim::TimingClass::kJalr) {
+    const uint32_t target = c.hart().npc;
     if (d.rd == 1 || d.rd == 5) {
-      enter(t, symbols_.find(c.hart().npc), total);
+      enter(t, symbols_.find(target), total);
     } else if (tc == sim::TimingClass::kJalr && d.rd == 0 && (d.rs1 == 1 || d.rs1 == 5)) {
       leave(t, total);
+    } else if (d.rd == 0 && target - t.lo >= t.hi - t.lo) {
+      // A jump out of the function (t.lo, t.hi: pc's) to another function's first instruction is a
+      // tail call (-O2 code ends many functions with one): the target returns for both.
+      const sim::Symbol* s = symbols_.find(target);
+      if (s != nullptr && s->is_function && s->addr == target && s != fn) enter(t, s, total, true);
     }
   }
 }
