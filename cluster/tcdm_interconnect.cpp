@@ -23,7 +23,9 @@ uint32_t TcdmInterconnect::arbitrate() {
       if (at_or_after != 0) winner = static_cast<unsigned>(std::countr_zero(at_or_after));
       const uint32_t lost = req & ~(1u << winner);
       losers |= lost;
-      banks_[b].conflicts += static_cast<unsigned>(std::popcount(lost));
+      // (a loop, not std::popcount: without -mpopcnt that is a library call, and a bank rarely
+      // has more than two or three losers)
+      for (uint32_t l = lost; l != 0; l &= l - 1) ++banks_[b].conflicts;
     }
     next_priority_[b] = static_cast<uint8_t>(winner + 1);
     ++banks_[b].accesses;
