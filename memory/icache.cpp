@@ -33,8 +33,10 @@ void ICache::flush() {
 }
 
 void ICache::drop_shortcuts() {
-  for (ShortcutTable& t : tables_)
-    for (Shortcut& s : t) s.release();
+  for (ShortcutTable& t : tables_) {
+    for (uint64_t m = t.filled; m != 0; m &= m - 1) t.entry[static_cast<unsigned>(__builtin_ctzll(m))].release();
+    t.filled = 0;
+  }
 }
 
 uint32_t ICache::fetch_slow(uint32_t pc, uint64_t now) {

@@ -87,20 +87,32 @@ class ICache {
       *this = Shortcut{};
     }
   };
-  static constexpr unsigned kShortcutLines = 16;  ///< 256 bytes of code with 16-byte lines: a kernel's loop nest
-  using ShortcutTable = std::array<Shortcut, kShortcutLines>;
+  /// 1 KB of code with 16-byte lines: a kernel's loop nest and what it calls (with 16 lines, the
+  /// PULP-Dronet frame took 2.6% more host instructions, with 256 lines 0.7% fewer).
+  static constexpr unsigned kShortcutLines = 64;
+  struct ShortcutTable {
+    std::array<Shortcut, kShortcutLines> entry;
+    uint64_t filled = 0;  ///< bit i: entry[i] was filled since the table was last emptied
+    Shortcut& operator[](unsigned i) { return entry[i]; }
+  };
+  static_assert(kShortcutLines <= 64, "ShortcutTable::filled has a bit per entry");
   /// A new fetcher's table, emptied by the cache when needed; valid as long as the cache.
   ShortcutTable& attach_fetcher() { return tables_.emplace_back(); }
   void hit_shortcut(Shortcut& s, uint64_t now) {
     ++stats_.lookups;
     s.pending = now;
   }
-  /// fetch() for a fetcher whose table missed: the line takes its entry `s` of the table (what s held
-  /// back is applied first), filed there if the lookup hit a ready line. Returns the stall cycles.
-  uint32_t fetch_and_file(Shortcut& s, uint32_t pc, uint64_t now) {
+  /// fetch() for a fetcher whose table missed: the line takes entry i of its table `t` (what the
+  /// entry held back is applied first), filed there if the lookup hit a ready line. Returns the
+  /// stall cycles.
+  uint32_t fetch_and_file(ShortcutTable& t, unsigned i, uint32_t pc, uint64_t now) {
+    Shortcut& s = t[i];
     s.release();
     const uint32_t stall = fetch(pc, now);  // (a refill empties every table, s too)
-    if (last_hit_ != nullptr) s = {pc >> line_shift_, last_hit_, now};
+    if (last_hit_ != nullptr) {
+      s = {pc >> line_shift_, last_hit_, now};
+      t.filled |= uint64_t{1} << i;
+    }
     return stall;
   }
   /// After a fetch() that returned 0 from a lookup, last_hit() is that line's age, else nullptr.

@@ -313,7 +313,7 @@ void Core::hwloop_step(uint32_t pc) {
 // The full lookup: its stall cycles, counted as icache stalls. The line takes the entry of the
 // table it maps to.
 uint32_t Core::icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now) {
-  const uint32_t stall = icache_->fetch_and_file((*shortcuts_)[line % memory::ICache::kShortcutLines], pc, now);
+  const uint32_t stall = icache_->fetch_and_file(*shortcuts_, line % memory::ICache::kShortcutLines, pc, now);
   stats_.imiss += stall;
   return stall;
 }

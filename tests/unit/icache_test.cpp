@@ -76,21 +76,45 @@ TEST(ICache, FlushInvalidatesEveryLine) {
 // The fetchers' shortcut tables (Core keeps one): fetch_and_file() files a line a fetch hit when it
 // was ready; a hit through a table is the same lookup as fetch() of that line, its age applied when
 // a victim is picked or the entry is reused; a refill, a flush and an enable change empty every table.
+// The table keeps a mask of the entries it filled, and emptying it goes over those: the first and
+// the last entry are both emptied by a flush, each after applying the age it held back.
+TEST(ICache, EmptyingATableReachesEveryEntryItFilled) {
+  TestCache c;
+  ICache::ShortcutTable& t = c.attach_fetcher();
+  const unsigned last = ICache::kShortcutLines - 1;
+  const uint32_t pc_last = kL2 + last * c.config().line_bytes;
+  c.fetch(kL2, 0);
+  c.fetch(pc_last, 0);
+  ASSERT_EQ(c.fetch_and_file(t, 0, kL2, 1000), 0u);
+  ASSERT_EQ(c.fetch_and_file(t, last, pc_last, 1000), 0u);
+  ASSERT_EQ(t[last].line, pc_last >> c.line_shift());
+  uint64_t* const age_first = t[0].age;
+  uint64_t* const age_last = t[last].age;
+  c.hit_shortcut(t[0], 4000);
+  c.hit_shortcut(t[last], 5000);
+  c.flush();
+  EXPECT_EQ(t[0].line, ~0u);
+  EXPECT_EQ(t[last].line, ~0u);
+  EXPECT_EQ(*age_first, 4000u);
+  EXPECT_EQ(*age_last, 5000u);
+  EXPECT_EQ(t.filled, 0u);
+}
+
 TEST(ICache, FetcherShortcutTables) {
   TestCache c;
   ICache::ShortcutTable& mine = c.attach_fetcher();
   ICache::ShortcutTable& other = c.attach_fetcher();
   const uint32_t line_a = kL2 >> c.line_shift();  // entry 0 of a table
   const uint32_t penalty = c.config().miss_penalty;
-  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 0), penalty);
+  EXPECT_EQ(c.fetch_and_file(mine, 0, kL2, 0), penalty);
   EXPECT_EQ(mine[0].line, ~0u) << "a miss files nothing";
-  EXPECT_EQ(c.fetch_and_file(mine[0], kL2 + 4, 5), penalty - 5);
+  EXPECT_EQ(c.fetch_and_file(mine, 0, kL2 + 4, 5), penalty - 5);
   EXPECT_EQ(mine[0].line, ~0u) << "a refill wait files nothing";
-  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 100), 0u);
+  EXPECT_EQ(c.fetch_and_file(mine, 0, kL2, 100), 0u);
   ASSERT_EQ(mine[0].line, line_a) << "a hit on a ready line is filed";
   uint64_t* const age = mine[0].age;
   ASSERT_NE(age, nullptr);
-  EXPECT_EQ(c.fetch_and_file(other[0], kL2, 100), 0u);
+  EXPECT_EQ(c.fetch_and_file(other, 0, kL2, 100), 0u);
   EXPECT_EQ(other[0].line, line_a);
   // A hit through the table at 1000 counts as a lookup and ages A, but only when a victim is picked:
   // B..E fill the set at 201..204, and the first miss applies A's 1000, so A, the newest, stays
@@ -106,19 +130,19 @@ TEST(ICache, FetcherShortcutTables) {
   EXPECT_EQ(c.fetch(kL2, 2000), 0u) << "A was aged by its hit through the table";
   EXPECT_EQ(c.fetch(kL2 + kSetStride, 2001), penalty) << "B was the victim";
   // The entry reused by another line applies what it held back first.
-  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 3000), 0u);
+  EXPECT_EQ(c.fetch_and_file(mine, 0, kL2, 3000), 0u);
   c.hit_shortcut(mine[0], 4000);
   const uint32_t line_f = kL2 + ICache::kShortcutLines * c.config().line_bytes;  // also entry 0
-  c.fetch_and_file(mine[0], line_f, 4001);
+  c.fetch_and_file(mine, 0, line_f, 4001);
   EXPECT_EQ(*age, 4000u);
   // A flush and an enable change empty the tables, after applying what they held back.
-  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 5000), 0u);
+  EXPECT_EQ(c.fetch_and_file(mine, 0, kL2, 5000), 0u);
   c.hit_shortcut(mine[0], 6000);
   c.flush();
   EXPECT_EQ(mine[0].line, ~0u);
   EXPECT_EQ(*age, 6000u);
-  c.fetch_and_file(mine[0], kL2, 6001);  // a miss: the flush emptied the cache
-  EXPECT_EQ(c.fetch_and_file(mine[0], kL2, 7000), 0u);
+  c.fetch_and_file(mine, 0, kL2, 6001);  // a miss: the flush emptied the cache
+  EXPECT_EQ(c.fetch_and_file(mine, 0, kL2, 7000), 0u);
   ASSERT_EQ(mine[0].line, line_a);
   uint64_t* const age_refilled = mine[0].age;  // (the flush emptied A's way)
   c.hit_shortcut(mine[0], 8000);
