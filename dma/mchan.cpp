@@ -303,14 +303,18 @@ bool Mchan::finish(uint64_t cycle) {
 }
 
 void Mchan::end_transfer(size_t i, uint64_t end) {
-  const Transfer& t = queue_[i];
-  if (on_transfer_) on_transfer_(t.channel, t.start, end, t.cmd.size, t.cmd.ext2loc);
-  if (--outstanding_[t.counter] == 0) busy_counters_ &= ~(1u << t.counter);
-  --channels_[t.channel].queued;
-  if ((t.cmd.event || t.cmd.irq) && notify_) {
-    uint32_t mask = t.channel == kFcChannel ? 1u : (t.cmd.broadcast ? 0xFFu : 1u << t.channel);
-    if (t.cmd.event) notify_(t.channel, mask, end, kEventDone);
-    if (t.cmd.irq) notify_(t.channel, mask, end, kEventIrq);  // ILE: the DMA IRQ line
+  // What the callbacks need, copied first: one of them may queue a command, which may move the
+  // queue (a new command goes at its end, so the transfer stays at i).
+  const unsigned channel = queue_[i].channel, counter = queue_[i].counter;
+  const MchanCommand cmd = queue_[i].cmd;
+  const uint64_t start = queue_[i].start;
+  if (on_transfer_) on_transfer_(channel, start, end, cmd.size, cmd.ext2loc);
+  if (--outstanding_[counter] == 0) busy_counters_ &= ~(1u << counter);
+  --channels_[channel].queued;
+  if ((cmd.event || cmd.irq) && notify_) {
+    uint32_t mask = channel == kFcChannel ? 1u : (cmd.broadcast ? 0xFFu : 1u << channel);
+    if (cmd.event) notify_(channel, mask, end, kEventDone);
+    if (cmd.irq) notify_(channel, mask, end, kEventIrq);  // ILE: the DMA IRQ line
   }
   queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
   // A core whose command was back-pressured replays its store now.

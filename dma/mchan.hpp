@@ -39,7 +39,6 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -209,7 +208,7 @@ class Mchan {
   memory::AddressSpace& ext_;
   memory::Ram& tcdm_;
   uint32_t tcdm_base_;
-  std::deque<Transfer> queue_;
+  std::vector<Transfer> queue_;  ///< oldest first; a handful at most (a vector: cheap to index and size)
   std::vector<Channel> channels_;
   uint32_t busy_counters_ = 0;  ///< STATUS: allocated and not yet ended
   uint32_t allocated_ = 0;      ///< counters allocated and not yet freed
