@@ -134,7 +134,7 @@ bool Core::decode_slot(uint32_t off) {
   }
 }
 
-// The cycles a marked access record (not 0) adds: a slower memory's latency here, an access that
+// The cycles an access record that is not 0 adds: a slower memory's latency here, an access that
 // took the memory's slow path (a misaligned one) in slow_access_cost.
 [[gnu::always_inline]] inline uint32_t Core::record_cost(bool is_load, uint32_t record) {
   if (record & memory::AddressSpace::kSlowAccess) [[unlikely]]
