@@ -475,15 +475,17 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       if (break_ && !cl.plain_stopped()) resume_ = Resume::kCluster;
     }
   }
-  return result(limit ? StopReason::kCycleLimit : StopReason::kExit);
+  // A run that reached the limit simulated up to it, also when every core sleeps then and the next
+  // event lies beyond it (the domains' clocks stand at their last activity).
+  return limit ? result(StopReason::kCycleLimit, limit_ps) : result(StopReason::kExit);
 }
 
-RunResult Gap8Soc::result(StopReason reason) {
+RunResult Gap8Soc::result(StopReason reason, uint64_t end_ps) {
   sim::Core& fc = *fc_;
   cluster::Cluster& cl = *cluster_;
   stdout_.flush();
   // Report the domains' clocks at the end of the run, sleeping ones included.
-  uint64_t end_ps = std::max(fc_ps(), cl_ps());
+  end_ps = std::max({end_ps, fc_ps(), cl_ps()});
   fc.sleep_until(fc_clock_.cycles_floor(end_ps));
   RunResult r;
   r.reason = reason;

@@ -137,9 +137,10 @@ class Gap8Soc {
   /// Runs until the program exits or simulated time reaches max_fc_cycles FC clock periods. Throws
   /// GuestFault (bad instruction or access, ebreak with no debugger) and SimError kDeadlock.
   RunResult run(uint64_t max_fc_cycles);
-  /// The figures of the run so far, every domain's clock brought to the latest time: what run()
-  /// returns at its end, and what a run that ended by an error (a fault, a deadlock) reached.
-  RunResult result(StopReason reason);
+  /// The figures of the run so far, every domain's clock brought to the latest time (at least
+  /// `end_ps`): what run() returns at its end, and what a run that ended by an error (a fault, a
+  /// deadlock) reached.
+  RunResult result(StopReason reason, uint64_t end_ps = 0);
   /// Where each core stands: the FC, then the cluster cores.
   std::vector<CoreStatus> core_states() const;
   /// Flushes the program's console and closes the UART and SPIM files: the messages of those that

@@ -130,6 +130,24 @@ TEST(Gap8Soc, RunawayProgramStopsAtTheCycleLimit) {
   EXPECT_EQ(soc.fc().hart().x[1], 1000u);
 }
 
+// Every core asleep and the next event (an FC timer match 30 ms away) beyond the limit: the run
+// has simulated up to the limit, and its figures say so (the FC's clock was at its wfi).
+TEST(Gap8Soc, ARunAsleepAtTheLimitEndsAtTheLimit) {
+  Program prog({rv::lui(7, 0x1B200), rv::addi(7, 7, 0x400),  // the FC timer
+                rv::addi(8, 0, 1000), rv::sw(8, 7, 0x14),    // CMP_HI: 1000 ticks of 32 kHz
+                rv::addi(8, 0, 0x85), rv::sw(8, 7, 0x04),    // CFG_HI: enable, IRQ, reference clock
+                rv::kWfi, rv::jal(0, 0)});
+  std::string out;
+  Gap8Soc soc(capture(out));
+  soc.load(prog.path);
+  soc::RunResult r = soc.run(100000);
+  EXPECT_EQ(r.reason, StopReason::kCycleLimit);
+  EXPECT_EQ(r.fc_cycles, 100000u);
+  EXPECT_DOUBLE_EQ(r.simulated_us, 2000.0);  // 100,000 cycles at 50 MHz
+  EXPECT_EQ(soc.fc().state(), sim::CoreState::kSleeping);
+  EXPECT_GT(soc.fc().stats().sleep, 99000u);
+}
+
 TEST(Gap8Soc, WfiWithNothingPendingIsADeadlock) {
   Program prog({rv::kNop, rv::kWfi, rv::kEbreak});
   std::string out;
