@@ -14,6 +14,10 @@ gap8sim_cli_test(budget_missing ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget
   STDERR "MISSING region 'conv9': the program never entered this region")
 gap8sim_cli_test(budget_malformed ELF ${PROF_ELF} ARGS --budget;${PROF_DIR}/budget_malformed.json EXIT 65
   STDERR "budget_malformed.json:3:27: syntax error while parsing object key - unexpected '}'")
+# Interrupt handlers in the function profile: trap entries and mret (workloads/tests/sdk_irq).
+add_test(NAME profile.trap_frames
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_traps_check.py $<TARGET_FILE:gap8sim>
+          ${GAP8SIM_WORKLOADS_DIR}/tests/sdk_irq.elf ${CMAKE_CURRENT_BINARY_DIR}/profile_traps_check)
 # The DMA engines' tracks in the timeline (cluster DMA and micro-DMA transfers).
 add_test(NAME profile.dma_timeline
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_dma_check.py $<TARGET_FILE:gap8sim>

@@ -216,8 +216,8 @@ const sim::Symbol* Profiler::function_at(CoreTrack& t, uint32_t pc) {
   return s;
 }
 
-void Profiler::enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail) {
-  t.stack.push_back({fn, tail});
+void Profiler::enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail, bool trap) {
+  t.stack.push_back({fn, tail, trap});
   FnCounters& f = t.fns[fn];
   ++f.calls;
   if (f.active++ == 0) f.outer_entry = now;
@@ -231,6 +231,20 @@ void Profiler::leave(CoreTrack& t, uint64_t now) {
     FnCounters& f = t.fns[t.stack.back().fn];
     t.stack.pop_back();
     if (--f.active == 0) f.inclusive += now - f.outer_entry;
+  }
+}
+
+// An mret: it leaves the frames down to the one the last trap entered (none if no trap is open:
+// boot code may use mret to start a program).
+void Profiler::leave_trap(CoreTrack& t, uint64_t now) {
+  bool open = false;
+  for (const Frame& f : t.stack) open |= f.trap;
+  while (open && !t.stack.empty()) {
+    const Frame f = t.stack.back();
+    t.stack.pop_back();
+    FnCounters& c = t.fns[f.fn];
+    if (--c.active == 0) c.inclusive += now - c.outer_entry;
+    open = !f.trap;
   }
 }
 
@@ -262,12 +276,18 @@ void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc
   if (!t.started) {
     t.started = true;
     enter(t, fn, t.last_cycles);
+  } else if (pc != t.next_pc && c.hart().mepc == t.next_pc) {
+    // A trap (an interrupt, an exception) between the last instruction and this one: its handler
+    // runs in a frame of its own, which its mret leaves.
+    enter(t, fn, t.last_cycles, false, true);
   }
   FnCounters& f = t.fns[fn];
   f.exclusive += total - t.last_cycles;
   ++f.instructions;
   t.last_cycles = total;
+  t.next_pc = c.hart().npc;
   auto tc = static_cast<sim::TimingClass>(d.timing_class);
+  if (tc == sim::TimingClass::kMret) leave_trap(t, total);
   if (tc == sim::TimingClass::kJal || tc == sim::TimingClass::kJalr) {
     const uint32_t target = c.hart().npc;
     if (d.rd == 1 || d.rd == 5) {

@@ -168,6 +168,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   struct Frame {
     const sim::Symbol* fn;
     bool tail = false;  ///< entered by a tail call: it returns to its caller's caller
+    bool trap = false;  ///< entered by a trap (an interrupt or an exception): mret leaves it
   };
   struct FnCounters {
     uint64_t calls = 0, instructions = 0, exclusive = 0, inclusive = 0;
@@ -180,6 +181,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
     bool started = false;
     const sim::Symbol* cur = nullptr;
     uint32_t lo = 0, hi = 0;   ///< address range [lo, hi) of cur (empty: the first retire looks it up)
+    uint32_t next_pc = 0;      ///< where the last retired instruction went on (its npc)
     std::vector<Frame> stack;
     std::unordered_map<const sim::Symbol*, FnCounters> fns;
   };
@@ -190,7 +192,8 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   DmaBytes dma_now() const { return dma_counters_ ? dma_counters_() : DmaBytes{}; }
   void close(int core_index, uint64_t t_ps);
   const sim::Symbol* function_at(CoreTrack& t, uint32_t pc);
-  void enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail = false);
+  void enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail = false, bool trap = false);
+  void leave_trap(CoreTrack& t, uint64_t now);
   void leave(CoreTrack& t, uint64_t now);
   void sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle);
 
