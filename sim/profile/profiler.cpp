@@ -223,14 +223,20 @@ void Profiler::enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tai
   if (f.active++ == 0) f.outer_entry = now;
 }
 
+// Leaves the top frame (the stack is not empty), closing its function's inclusive cycles if that
+// was its outermost frame; returns it.
+Profiler::Frame Profiler::pop_frame(CoreTrack& t, uint64_t now) {
+  const Frame f = t.stack.back();
+  t.stack.pop_back();
+  FnCounters& c = t.fns[f.fn];
+  if (--c.active == 0) c.inclusive += now - c.outer_entry;
+  return f;
+}
+
 // A return: it leaves the top frame, and the frames below it that tail calls replaced (a function
 // entered by a tail call returns to its caller's caller).
 void Profiler::leave(CoreTrack& t, uint64_t now) {
-  for (bool tail = true; tail && !t.stack.empty();) {
-    tail = t.stack.back().tail;
-    FnCounters& f = t.fns[t.stack.back().fn];
-    t.stack.pop_back();
-    if (--f.active == 0) f.inclusive += now - f.outer_entry;
+  while (!t.stack.empty() && pop_frame(t, now).tail) {
   }
 }
 
@@ -239,13 +245,7 @@ void Profiler::leave(CoreTrack& t, uint64_t now) {
 void Profiler::leave_trap(CoreTrack& t, uint64_t now) {
   bool open = false;
   for (const Frame& f : t.stack) open |= f.trap;
-  while (open && !t.stack.empty()) {
-    const Frame f = t.stack.back();
-    t.stack.pop_back();
-    FnCounters& c = t.fns[f.fn];
-    if (--c.active == 0) c.inclusive += now - c.outer_entry;
-    open = !f.trap;
-  }
+  while (open && !t.stack.empty()) open = !pop_frame(t, now).trap;
 }
 
 void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle) {

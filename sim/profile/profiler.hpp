@@ -194,6 +194,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   const sim::Symbol* function_at(CoreTrack& t, uint32_t pc);
   void enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail = false, bool trap = false);
   void leave_trap(CoreTrack& t, uint64_t now);
+  Frame pop_frame(CoreTrack& t, uint64_t now);
   void leave(CoreTrack& t, uint64_t now);
   void sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle);
 
