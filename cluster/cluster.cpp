@@ -351,9 +351,9 @@ bool Cluster::resume_interrupted(uint64_t until) {
 }
 
 // 3b, phase 1: the L1 requests of the round's cores (each core's bank in bank_of_core_). Returns
-// the cores that request L1; `same_bank` tells whether two of them want one bank.
-[[gnu::always_inline]] inline uint32_t Cluster::post_core_requests(uint32_t tied, bool& same_bank) {
-  uint32_t requested = 0, banks = 0, shared = 0;  // shared: banks requested twice or more
+// the cores that request L1; `shared_banks`: the banks that two of them or more want.
+[[gnu::always_inline]] inline uint32_t Cluster::post_core_requests(uint32_t tied, uint32_t& shared_banks) {
+  uint32_t requested = 0, banks = 0, shared = 0;
   for (uint32_t m = tied; m != 0; m &= m - 1) {
     const unsigned c = static_cast<unsigned>(std::countr_zero(m));
     const uint32_t addr = core_ptrs_[c]->pending_access_addr();
@@ -366,23 +366,35 @@ bool Cluster::resume_interrupted(uint64_t until) {
       requested |= 1u << c;
     }
   }
-  same_bank = shared != 0;
+  shared_banks = shared;
   return requested;
 }
 
-// 3b with another requester (the DMA or the FC) or two cores in one bank: the interconnect's phases
-// in full. Post the requests, arbitrate (losers retry next cycle), commit the DMA's beats, then the
-// cores' accesses in core order. Returns false when run_until must return (a stop in the group, or
-// the FC's request granted: the grant stands either way).
-[[gnu::always_inline]] inline bool Cluster::arbitrated_round(const Round& r, uint32_t requested, bool same_bank,
+// 3b with another requester (the DMA or the FC) or two cores in one bank: the interconnect's phases.
+// Post the requests, arbitrate (losers retry next cycle), commit the DMA's beats, then the cores'
+// accesses in core order. Without another requester, only the cores of the banks two of them want
+// are posted: a bank with one requester grants it, as grant_distinct does. Returns false when
+// run_until must return (a stop in the group, or the FC's request granted: the grant stands either
+// way).
+[[gnu::always_inline]] inline bool Cluster::arbitrated_round(const Round& r, uint32_t requested, uint32_t shared_banks,
                                                  uint64_t until) {
   const unsigned n = cores();
   const uint32_t dma_posted = r.dma_at == r.first ? dma_.post(now_, xbar_, n) : 0;
   const bool ext_here = r.ext_at == r.first;
   const bool others = dma_posted != 0 || ext_here;  // requesters besides the cores
   uint32_t losers = 0;
-  if (!others && !same_bank) {
-    if ((requested & (requested - 1)) != 0) xbar_.grant_distinct(requested, bank_of_core_);  // else: not arbitrated
+  if (!others) {
+    uint32_t contested = 0;
+    for (uint32_t m = requested; m != 0; m &= m - 1) {
+      const unsigned c = static_cast<unsigned>(std::countr_zero(m));
+      if (shared_banks & (1u << bank_of_core_[c])) {
+        xbar_.post(c, bank_of_core_[c]);
+        contested |= 1u << c;
+      }
+    }
+    if (const uint32_t alone = requested & ~contested; alone != 0 && (requested & (requested - 1)) != 0)
+      xbar_.grant_distinct(alone, bank_of_core_);  // (a single requester is not arbitrated)
+    if (contested != 0) losers = xbar_.arbitrate();
   } else {
     for (uint32_t m = requested; m != 0; m &= m - 1) {
       const unsigned c = static_cast<unsigned>(std::countr_zero(m));
@@ -404,13 +416,13 @@ bool Cluster::resume_interrupted(uint64_t until) {
 // granted without posting (the general path grants such a cycle the same way; folding this one into
 // it costs 0.6%). False when run_until must return.
 [[gnu::always_inline]] inline bool Cluster::group_round(const Round& r, bool cores_only, uint64_t until) {
-  bool same_bank = false;
-  const uint32_t requested = post_core_requests(r.tied, same_bank);
-  if (cores_only && !same_bank) [[likely]] {
+  uint32_t shared_banks = 0;
+  const uint32_t requested = post_core_requests(r.tied, shared_banks);
+  if (cores_only && shared_banks == 0) [[likely]] {
     if ((requested & (requested - 1)) != 0) xbar_.grant_distinct(requested, bank_of_core_);  // else: not arbitrated
     return commit_group(r.tied, 0, r.first, until);
   }
-  return arbitrated_round(r, requested, same_bank, until);
+  return arbitrated_round(r, requested, shared_banks, until);
 }
 
 // The scheduler (see cluster.hpp): rounds until `until` or a stop. Each round runs the cores not at

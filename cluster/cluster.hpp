@@ -196,9 +196,9 @@ class Cluster {
   bool run_waiting_cores(uint64_t until);
   Outcome other_requesters(Round& r, uint64_t until);
   bool lone_round(const Round& r, uint64_t until);
-  uint32_t post_core_requests(uint32_t tied, bool& same_bank);
+  uint32_t post_core_requests(uint32_t tied, uint32_t& shared_banks);
   bool group_round(const Round& r, bool cores_only, uint64_t until);
-  bool arbitrated_round(const Round& r, uint32_t requested, bool same_bank, uint64_t until);
+  bool arbitrated_round(const Round& r, uint32_t requested, uint32_t shared_banks, uint64_t until);
 
   ClusterConfig config_;
   memory::Ram tcdm_{"cluster TCDM", kTcdmSize};
