@@ -164,13 +164,18 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
     uint32_t line_left = line - off % line;
     uint32_t len = std::min({config_.burst_bytes, line_left, cmd.size - off});
     off += len;
-    t.bursts.push_back({off, issue});
+    t.bursts.push_back({off - len, off, issue});
     issue += ceil_div(len, config_.l2_bytes_per_cycle);
   }
   t.l2_done = issue;
   l2_free_ = issue;
   t.first_word = (loc - tcdm_base_) >> 2;
+  t.head = (loc - tcdm_base_) & 3;
   t.beats = ((loc - tcdm_base_ + cmd.size - 1) >> 2) - t.first_word + 1;
+  seek(t, t.next, 0);
+  t.front = t.next;
+  t.wake = t.next.ready;
+  next_at_ = std::min(next_at_, t.wake);
   queue_.push_back(std::move(t));
   ++stats_.transfers;
   stats_.bytes += cmd.size;
@@ -183,16 +188,17 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   if (on_activity_) on_activity_();
 }
 
-uint64_t Mchan::beat_ready(const Transfer& t, uint32_t beat) const {
-  if (!t.cmd.ext2loc) return t.start;
+void Mchan::seek(const Transfer& t, BeatClock& c, uint32_t beat) const {
+  c.beat = beat;
+  if (!t.cmd.ext2loc) {
+    c.ready = t.start;
+    return;
+  }
   // The beat's last byte, as an offset from the transfer's first byte.
-  uint32_t loc_off = t.cmd.loc - tcdm_base_;
-  uint32_t word_end = (t.first_word + beat + 1) * 4;
-  uint32_t last = std::min(word_end, loc_off + t.cmd.size) - loc_off - 1;
-  unsigned b = t.burst_cursor;
-  while (t.bursts[b].loc_end <= last) ++b;
-  uint32_t burst_begin = b == 0 ? 0 : t.bursts[b - 1].loc_end;
-  return t.bursts[b].data_at + config_.l2_latency + (last - burst_begin) / config_.l2_bytes_per_cycle;
+  const uint32_t last = std::min((beat + 1) * 4 - t.head, t.cmd.size) - 1;
+  while (t.bursts[c.burst].loc_end <= last) ++c.burst;
+  const Burst& b = t.bursts[c.burst];
+  c.ready = b.data_at + config_.l2_latency + (last - b.loc_begin) / config_.l2_bytes_per_cycle;
 }
 
 uint64_t Mchan::end_cycle(const Transfer& t) const {
@@ -200,13 +206,14 @@ uint64_t Mchan::end_cycle(const Transfer& t) const {
   return std::max(t.last_beat_cycle + 1, t.l2_done) + config_.l2_latency;
 }
 
-uint64_t Mchan::next_cycle(uint64_t now) const {
-  uint64_t n = UINT64_MAX;
+uint64_t Mchan::next_cycle(uint64_t now) const { return queue_.empty() ? UINT64_MAX : std::max(next_at_, now); }
+
+void Mchan::refresh() {
+  next_at_ = end_at_ = UINT64_MAX;
   for (const Transfer& t : queue_) {
-    uint64_t c = t.next_beat < t.beats ? beat_ready(t, t.next_beat) : end_cycle(t);
-    n = std::min(n, std::max(c, now));
+    next_at_ = std::min(next_at_, t.wake);
+    if (t.next.beat == t.beats) end_at_ = std::min(end_at_, t.wake);
   }
-  return n;
 }
 
 void Mchan::move_beat(Transfer& t, uint32_t beat) {
@@ -237,15 +244,34 @@ void Mchan::move_beat(Transfer& t, uint32_t beat) {
 
 // The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
 // and returns how many.
+// The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
+// and returns how many. A transfer's beats are ready in order (a later beat's bytes never arrive
+// earlier), so its candidates are the beats not done from next.beat up to the first one not ready,
+// at most 32 ahead.
 unsigned Mchan::select_beats(uint64_t now) {
   unsigned port = 0;
   for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
     Transfer& t = queue_[i];
-    for (uint32_t k = 0; k < 32 && t.next_beat + k < t.beats && port < config_.tcdm_ports; ++k) {
-      if (t.ahead_done & (1u << k)) continue;
-      uint32_t beat = t.next_beat + k;
-      if (beat_ready(t, beat) > now) break;
-      ports_[port] = {i, beat};
+    if (t.next.beat == t.beats || t.next.ready > now) continue;
+    if (now < t.before_front_ready) {  // an earlier cycle than the last call's: start again
+      t.front = t.next;
+      t.before_front_ready = 0;
+    }
+    if (!t.cmd.ext2loc) {
+      t.front.beat = t.beats;  // every beat is ready from the start
+    } else {
+      while (t.front.beat < t.beats && t.front.ready <= now) {
+        t.before_front_ready = t.front.ready;
+        if (t.front.beat + 1 == t.beats)
+          ++t.front.beat;
+        else
+          seek(t, t.front, t.front.beat + 1);
+      }
+    }
+    const uint32_t n = std::min(t.front.beat - t.next.beat, 32u);
+    uint32_t candidates = (n == 32 ? ~0u : (1u << n) - 1u) & ~t.ahead_done;
+    for (; candidates != 0 && port < config_.tcdm_ports; candidates &= candidates - 1) {
+      ports_[port] = {i, t.next.beat + static_cast<uint32_t>(std::countr_zero(candidates))};
       ++port;
     }
   }
@@ -262,37 +288,41 @@ uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned fir
 }
 
 void Mchan::commit(uint64_t now, uint32_t posted, uint32_t lost) {
-  for (uint32_t p = posted; p != 0; p &= p - 1) {
-    unsigned port = static_cast<unsigned>(std::countr_zero(p));
-    if (lost & (1u << port)) {
-      ++stats_.beat_conflicts;
-      continue;
-    }
-    Transfer& t = queue_[ports_[port].transfer];
-    uint32_t beat = ports_[port].beat;
-    move_beat(t, beat);
-    t.ahead_done |= 1u << (beat - t.next_beat);
+  const uint32_t granted = posted & ~lost;
+  stats_.beat_conflicts += static_cast<unsigned>(std::popcount(posted & lost));
+  for (uint32_t p = granted; p != 0; p &= p - 1) {
+    const PortBeat& pb = ports_[std::countr_zero(p)];
+    Transfer& t = queue_[pb.transfer];
+    move_beat(t, pb.beat);
+    t.ahead_done |= 1u << (pb.beat - t.next.beat);
     t.last_beat_cycle = now;
   }
-  for (Transfer& t : queue_) {
-    while (t.ahead_done & 1u) {
-      t.ahead_done >>= 1;
-      ++t.next_beat;
-    }
-    if (t.next_beat < t.beats && t.ahead_done == 0) {
-      uint32_t last = std::min((t.first_word + t.next_beat + 1) * 4, t.cmd.loc - tcdm_base_ + t.cmd.size) -
-                      (t.cmd.loc - tcdm_base_) - 1;
-      while (t.bursts[t.burst_cursor].loc_end <= last) ++t.burst_cursor;
-    }
+  if (granted != 0) {
+    for (uint32_t p = granted; p != 0; p &= p - 1) settle(queue_[ports_[std::countr_zero(p)].transfer]);
+    refresh();
   }
-  finish(now + 1);
+  finish(now + 1);  // (also with no beat: a LOC2EXT transfer whose write response is due)
+}
+
+void Mchan::settle(Transfer& t) {
+  const unsigned done = static_cast<unsigned>(std::countr_one(t.ahead_done));
+  if (done == 0) return;
+  t.ahead_done = done == 32 ? 0 : t.ahead_done >> done;
+  if (t.next.beat + done == t.beats) {
+    t.next.beat = t.beats;
+    t.wake = end_cycle(t);
+  } else {
+    seek(t, t.next, t.next.beat + done);
+    t.wake = t.next.ready;
+  }
 }
 
 bool Mchan::finish(uint64_t cycle) {
+  if (end_at_ > cycle) return false;
   bool any = false;
   for (size_t i = 0; i < queue_.size();) {
     Transfer& t = queue_[i];
-    if (t.next_beat < t.beats || end_cycle(t) > cycle) {
+    if (t.next.beat < t.beats || end_cycle(t) > cycle) {
       ++i;
       continue;
     }
@@ -317,6 +347,7 @@ void Mchan::end_transfer(size_t i, uint64_t end) {
     if (cmd.irq) notify_(channel, mask, end, kEventIrq);  // ILE: the DMA IRQ line
   }
   queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
+  refresh();
   // A core whose command was back-pressured replays its store now.
   if (waiting_ != 0 && wake_) {
     uint32_t w = waiting_;

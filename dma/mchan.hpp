@@ -152,24 +152,40 @@ class Mchan {
 
  private:
   struct Burst {
-    uint32_t loc_end;  ///< local offset (from the transfer's first byte) just past this burst
-    uint64_t data_at;  ///< cycle its first bytes arrive (EXT2LOC) / it leaves (LOC2EXT)
+    uint32_t loc_begin;  ///< local offset (from the transfer's first byte) of this burst's first byte
+    uint32_t loc_end;    ///< ... just past this burst
+    uint64_t data_at;    ///< cycle its first bytes arrive (EXT2LOC) / it leaves (LOC2EXT)
+  };
+  /// One beat of a transfer and the cycle its bytes are there (seek()), with the burst that
+  /// holds its last byte: a cursor that moves forward beat by beat, so that a beat's readiness is
+  /// found without searching the bursts.
+  struct BeatClock {
+    uint32_t beat = 0;
+    unsigned burst = 0;
+    uint64_t ready = 0;
   };
   struct Transfer {
     MchanCommand cmd;
     unsigned channel = 0;
     unsigned counter = 0;
     uint64_t queued_at = 0;
-    bool started = false;
     uint64_t start = 0;
     uint64_t l2_done = 0;  ///< cycle after the last L2 burst
     std::vector<Burst> bursts;
     uint32_t first_word = 0;  ///< L1 word index of the first beat
+    uint32_t head = 0;        ///< bytes of the first beat's word before the transfer's first byte
     uint32_t beats = 0;
-    uint32_t next_beat = 0;   ///< beats before it are done
-    uint32_t ahead_done = 0;  ///< beats next_beat + k done (bit k), granted out of order
+    /// next.beat: beats before it are done; next.ready: when it can go (next_cycle()).
+    BeatClock next;
+    uint32_t ahead_done = 0;  ///< beats next.beat + k done (bit k), granted out of order
+    /// The first beat not ready at the last select_beats() (every beat from next.beat to it was),
+    /// and the ready cycle of the beat before it: a select_beats() at an earlier cycle starts again
+    /// from next.
+    BeatClock front;
+    uint64_t before_front_ready = 0;
     uint64_t last_beat_cycle = 0;
-    unsigned burst_cursor = 0;
+    /// next.ready while beats are left, then the end (end_cycle()): the transfer's next_cycle().
+    uint64_t wake = 0;
   };
   class Window final : public memory::Device {
    public:
@@ -192,7 +208,13 @@ class Mchan {
   unsigned channel_of(const memory::Initiator& who, bool fc) const;
   uint32_t reg_read(unsigned ch, uint32_t offset, unsigned size);
   void reg_write(unsigned ch, uint32_t offset, uint32_t value, unsigned size);
-  uint64_t beat_ready(const Transfer& t, uint32_t beat) const;
+  /// Moves c to `beat` (>= c.beat, < t.beats) and sets c.ready: the cycle the beat's bytes are
+  /// there, the EXT2LOC side of the timing rules above (LOC2EXT: the transfer's start).
+  void seek(const Transfer& t, BeatClock& c, uint32_t beat) const;
+  /// After beats of t were granted: moves next past the done beats and updates t.wake.
+  void settle(Transfer& t);
+  /// Recomputes next_at_ and end_at_ from the queue.
+  void refresh();
   uint64_t end_cycle(const Transfer& t) const;
   void move_beat(Transfer& t, uint32_t beat);
   /// Ends the transfers done by `cycle`; true if one ended.
@@ -224,6 +246,8 @@ class Mchan {
   };
   PortBeat ports_[8]{};
   uint64_t l2_free_ = 0;  ///< first cycle the L2 side is free
+  uint64_t next_at_ = UINT64_MAX;  ///< the earliest wake of the queue (next_cycle() before `now`)
+  uint64_t end_at_ = UINT64_MAX;   ///< the earliest end of a transfer whose beats are all done
   bool functional_ = false;
   Stats stats_;
   std::function<uint64_t(unsigned)> now_of_;

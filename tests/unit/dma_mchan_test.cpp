@@ -2,6 +2,9 @@
 // scripted core requester, and the errors.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstring>
+
 #include "cluster/tcdm_interconnect.hpp"
 #include "dma/mchan.hpp"
 #include "sim/error.hpp"
@@ -90,6 +93,60 @@ TEST(Mchan, BankConflictWithACoreCostsTheDmaOrTheCoreByRoundRobin) {
   // 256 bytes = 64 beats, 4 of them in bank 0; the pointer was last moved by the core: the DMA wins.
   EXPECT_EQ(core_lost, 4u);
   EXPECT_EQ(f.m->stats().beat_conflicts, 0u);
+}
+
+// The engine keeps each transfer's next ready beat and the queue's earliest one: a transfer queued
+// while another waits for its data must bring next_cycle() forward, and both keep their own beats.
+TEST(Mchan, ATransferQueuedWhileAnotherWaitsForItsDataGoesFirst) {
+  Fixture f;
+  cluster::TcdmInterconnect xbar(8 + f.cfg.tcdm_ports);
+  f.m->push(0, 0, f.cmd(64, true), 0);  // one burst: L2 side until 8, beat b ready at 19 + (4b + 3) / 8
+  EXPECT_EQ(f.m->next_cycle(0), 19u);
+  std::vector<std::pair<uint64_t, unsigned>> posts;  // (cycle, beats posted)
+  bool pushed = false;
+  for (uint64_t now = 0; f.m->busy();) {
+    uint64_t c = f.m->next_cycle(now);
+    if (!pushed && c >= 2) {
+      // LOC2EXT, 8 beats, all ready at its start: the end of the first one's bursts.
+      f.m->push(1, 1, f.cmd(32, false, kL1 + 1024, kL2 + 4096), 2);
+      pushed = true;
+      c = f.m->next_cycle(2);
+      EXPECT_EQ(c, 8u);
+    }
+    const uint32_t posted = f.m->post(c, xbar, 8);
+    xbar.arbitrate();
+    f.m->commit(c, posted, 0);
+    posts.push_back({c, static_cast<unsigned>(std::popcount(posted))});
+    now = c + 1;
+  }
+  std::vector<std::pair<uint64_t, unsigned>> expected = {{8, 4}, {9, 4}};
+  for (uint64_t c = 19; c <= 26; ++c) expected.push_back({c, 2});
+  expected.push_back({31, 0});  // the LOC2EXT write response: max(10, 8 + 4) + 19
+  EXPECT_EQ(posts, expected);
+  ASSERT_EQ(f.events.size(), 2u);
+  EXPECT_EQ(f.events[0], (std::pair<uint32_t, uint64_t>{1u << 0, 27}));
+  EXPECT_EQ(f.events[1], (std::pair<uint32_t, uint64_t>{1u << 1, 31}));
+  EXPECT_EQ(0, std::memcmp(f.l1.data(), f.l2.data(), 64));
+  EXPECT_EQ(0, std::memcmp(f.l2.data() + 4096, f.l1.data() + 1024, 32));
+}
+
+// post() remembers how far a transfer's beats were ready; asked about an earlier cycle, it offers
+// only the beats ready then.
+TEST(Mchan, APostAtAnEarlierCycleOffersOnlyTheBeatsReadyThen) {
+  Fixture f;
+  cluster::TcdmInterconnect xbar(8 + f.cfg.tcdm_ports);
+  f.m->push(0, 0, f.cmd(64, true), 0);
+  uint32_t posted = f.m->post(26, xbar, 8);  // every beat is ready: one per port
+  xbar.clear();
+  EXPECT_EQ(posted, 0xFu);
+  f.m->commit(26, posted, posted);  // all lost
+  posted = f.m->post(19, xbar, 8);  // beats 0 and 1 alone are there at 19
+  xbar.clear();
+  EXPECT_EQ(posted, 0x3u);
+  f.m->commit(19, posted, 0);
+  EXPECT_EQ(f.m->next_cycle(20), 20u);
+  EXPECT_EQ(f.m->stats().beats, 2u);
+  EXPECT_EQ(f.m->stats().beat_conflicts, 4u);
 }
 
 TEST(Mchan, Errors) {
