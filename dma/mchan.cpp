@@ -140,9 +140,9 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   }
   uint32_t lines = static_cast<uint32_t>(ceil_div(cmd.size, line));
   uint64_t ext_last = uint64_t{cmd.ext} + uint64_t{lines - 1} * stride + (cmd.size - uint64_t{lines - 1} * line);
-  if (ext_last > (uint64_t{1} << 32) ||
-      ext_.find_ram(cmd.ext, static_cast<uint32_t>(ext_last - cmd.ext)) == nullptr)
-    fault(ch, cmd, now, "the external range is not in L2 or another memory the DMA reaches");
+  const memory::Window* ext_window =
+      ext_last > (uint64_t{1} << 32) ? nullptr : ext_.find_ram(cmd.ext, static_cast<uint32_t>(ext_last - cmd.ext));
+  if (ext_window == nullptr) fault(ch, cmd, now, "the external range is not in L2 or another memory the DMA reaches");
   Channel& c = channels_[ch];
   if (c.queued >= config_.queue_per_core || queue_.size() >= config_.queue_global)
     fault(ch, cmd, now, "queue overflow");
@@ -156,6 +156,11 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   ++outstanding_[counter];
   busy_counters_ |= 1u << counter;
   t.queued_at = now;
+  t.ext_host = ext_window->host + (cmd.ext - ext_window->base);
+  t.ext_ram = ext_window->ram;
+  t.ext_ram_offset = ext_window->ram_offset + (cmd.ext - ext_window->base);
+  t.line = line;
+  t.stride = stride;
   t.start = std::max(now, l2_free_);
   // Bursts: each external line is cut into bursts of burst_bytes; each one holds the L2 side
   // ceil(len / B) cycles, and its data flows l2_latency cycles after its issue.
@@ -217,29 +222,49 @@ void Mchan::refresh() {
 }
 
 void Mchan::move_beat(Transfer& t, uint32_t beat) {
-  uint32_t loc_off = t.cmd.loc - tcdm_base_;
-  uint32_t word = t.first_word + beat;
-  uint32_t lo = std::max(word * 4, loc_off), hi = std::min(word * 4 + 4, loc_off + t.cmd.size);
+  ++stats_.beats;
   uint8_t* l1 = tcdm_.data();
-  uint32_t line = t.cmd.two_d ? t.cmd.len : t.cmd.size, stride = t.cmd.two_d ? t.cmd.stride : t.cmd.size;
+  const uint32_t word = (t.first_word + beat) * 4;  // L1 offset of the beat's word
+  const uint32_t j = beat * 4 - t.head;             // its first byte, as an offset in the transfer
+  if ((beat != 0 || t.head == 0) && j + 4 <= t.cmd.size) {
+    // A whole word of the transfer, and (2D) of one external line: one 4-byte copy.
+    uint32_t ext_off = j;
+    if (t.cmd.two_d) {
+      const uint32_t in_line = j % t.line;
+      if (in_line + 4 <= t.line) ext_off = (j / t.line) * t.stride + in_line;
+      else ext_off = UINT32_MAX;
+    }
+    if (ext_off != UINT32_MAX) {
+      uint8_t* host = t.ext_host + ext_off;
+      if (t.cmd.ext2loc) {
+        std::memcpy(l1 + word, host, 4);
+        tcdm_.note_store(word, 4);
+      } else {
+        std::memcpy(host, l1 + word, 4);
+        t.ext_ram->note_store(t.ext_ram_offset + ext_off, 4);
+      }
+      stats_.bytes_moved += 4;
+      return;
+    }
+  }
+  // The transfer's first or last word, or a word across external lines: piece by piece.
+  const uint32_t loc_off = t.cmd.loc - tcdm_base_;
+  const uint32_t lo = std::max(word, loc_off), hi = std::min(word + 4, loc_off + t.cmd.size);
   for (uint32_t p = lo; p < hi;) {
-    uint32_t j = p - loc_off;  // offset in the transfer
-    uint32_t in_line = j % line;
-    uint32_t n = std::min(hi - p, line - in_line);
-    uint32_t ext = t.cmd.ext + (j / line) * stride + in_line;
-    const memory::Window* w = ext_.find_ram(ext, n);
-    uint8_t* host = w->host + (ext - w->base);
+    const uint32_t jp = p - loc_off;  // offset in the transfer
+    const uint32_t in_line = jp % t.line;
+    const uint32_t n = std::min(hi - p, t.line - in_line);
+    const uint32_t ext_off = (jp / t.line) * t.stride + in_line;
     if (t.cmd.ext2loc) {
-      std::memcpy(l1 + p, host, n);
+      std::memcpy(l1 + p, t.ext_host + ext_off, n);
       tcdm_.note_store(p, n);
     } else {
-      std::memcpy(host, l1 + p, n);
-      w->ram->note_store(w->ram_offset + (ext - w->base), n);
+      std::memcpy(t.ext_host + ext_off, l1 + p, n);
+      t.ext_ram->note_store(t.ext_ram_offset + ext_off, n);
     }
     p += n;
   }
   stats_.bytes_moved += hi > lo ? hi - lo : 0;
-  ++stats_.beats;
 }
 
 // The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
@@ -357,19 +382,16 @@ void Mchan::end_transfer(size_t i, uint64_t end) {
 }
 
 void Mchan::move_all(const Transfer& t) {
-  const uint32_t line = t.cmd.two_d ? t.cmd.len : t.cmd.size, stride = t.cmd.two_d ? t.cmd.stride : t.cmd.size;
   const uint32_t loc_off = t.cmd.loc - tcdm_base_;
-  for (uint32_t j = 0; j < t.cmd.size; j += line) {
-    const uint32_t n = std::min(line, t.cmd.size - j);
-    const uint32_t ext = t.cmd.ext + (j / line) * stride;
-    const memory::Window* w = ext_.find_ram(ext, n);  // (push checked the whole range)
-    uint8_t* host = w->host + (ext - w->base);
+  for (uint32_t j = 0; j < t.cmd.size; j += t.line) {
+    const uint32_t n = std::min(t.line, t.cmd.size - j);
+    const uint32_t ext_off = (j / t.line) * t.stride;
     if (t.cmd.ext2loc) {
-      std::memcpy(tcdm_.data() + loc_off + j, host, n);
+      std::memcpy(tcdm_.data() + loc_off + j, t.ext_host + ext_off, n);
       tcdm_.note_store(loc_off + j, n);
     } else {
-      std::memcpy(host, tcdm_.data() + loc_off + j, n);
-      w->ram->note_store(w->ram_offset + (ext - w->base), n);
+      std::memcpy(t.ext_host + ext_off, tcdm_.data() + loc_off + j, n);
+      t.ext_ram->note_store(t.ext_ram_offset + ext_off, n);
     }
   }
   stats_.bytes_moved += t.cmd.size;

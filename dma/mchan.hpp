@@ -34,7 +34,10 @@
 // Speed: the engine does nothing while its queue is empty. When no core is ready in a cycle range
 // the cluster calls run_alone(), which advances the current transfer beat by beat without
 // arbitration (nothing else can request a bank), so an uncontended transfer costs one short loop
-// iteration per word and no per-cycle work.
+// iteration per word and no per-cycle work. Per beat the engine does no search: each transfer keeps
+// its next beat's ready cycle and how far its beats are ready (BeatClock), the queue its earliest
+// wake, and the transfer the RAM that holds its external range; a whole word moves as one 4-byte
+// copy.
 #pragma once
 
 #include <array>
@@ -172,6 +175,12 @@ class Mchan {
     uint64_t start = 0;
     uint64_t l2_done = 0;  ///< cycle after the last L2 burst
     std::vector<Burst> bursts;
+    /// The RAM of the external range (push() checks that the whole range, gaps of a 2D pattern
+    /// included, lies in one RAM window): host storage at cmd.ext, and cmd.ext's offset in ram.
+    uint8_t* ext_host = nullptr;
+    memory::Ram* ext_ram = nullptr;
+    uint32_t ext_ram_offset = 0;
+    uint32_t line = 0, stride = 0;  ///< the external pattern (1-D: one line of cmd.size)
     uint32_t first_word = 0;  ///< L1 word index of the first beat
     uint32_t head = 0;        ///< bytes of the first beat's word before the transfer's first byte
     uint32_t beats = 0;

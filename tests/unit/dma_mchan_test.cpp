@@ -149,6 +149,36 @@ TEST(Mchan, APostAtAnEarlierCycleOffersOnlyTheBeatsReadyThen) {
   EXPECT_EQ(f.m->stats().beat_conflicts, 4u);
 }
 
+// Each transfer keeps the RAM of its external range: two transfers in flight at once, each in
+// another RAM window, and a 2D pattern whose lines would run into the next window is refused.
+TEST(Mchan, EachTransferMovesItsDataInItsOwnWindow) {
+  Fixture f;
+  constexpr uint32_t kOther = kL2 + 64 * 1024;  // right after L2
+  memory::Ram other{"other", 4096};
+  f.ext.map_ram(kOther, other.size(), other, 0, 1, "other");
+  for (uint32_t i = 0; i < other.size(); ++i) other.data()[i] = static_cast<uint8_t>(i * 11 + 3);
+  for (uint32_t i = 0; i < 256; ++i) f.l1.data()[8192 + i] = static_cast<uint8_t>(i ^ 0x5A);
+  // EXT2LOC from the other window, 2D with 6-byte lines (words across lines), to an odd L1 address.
+  MchanCommand in = f.cmd(60, true, kL1 + 1, kOther + 2);
+  in.two_d = true;
+  in.stride = 10;
+  in.len = 6;
+  f.m->push(0, 0, in, 0);
+  f.m->push(1, 1, f.cmd(256, false, kL1 + 8192, kL2 + 512), 0);  // LOC2EXT to L2
+  f.m->run_alone(0, 1'000'000);
+  f.m->run_alone(f.events.at(0).second, 1'000'000);
+  ASSERT_EQ(f.events.size(), 2u);
+  for (uint32_t j = 0; j < 60; ++j) EXPECT_EQ(f.l1.data()[1 + j], other.data()[2 + (j / 6) * 10 + j % 6]) << j;
+  EXPECT_EQ(0, std::memcmp(f.l2.data() + 512, f.l1.data() + 8192, 256));
+  EXPECT_EQ(f.m->stats().bytes_moved, 316u);
+  // Lines from the end of L2 into the other window: not one RAM window.
+  MchanCommand across = f.cmd(32, true, kL1, kOther - 40);
+  across.two_d = true;
+  across.stride = 32;
+  across.len = 8;
+  EXPECT_THROW(f.m->push(2, 2, across, 0), GuestFault);
+}
+
 TEST(Mchan, Errors) {
   Fixture f;
   EXPECT_THROW(f.m->push(0, 0, f.cmd(0, true), 5), GuestFault);
