@@ -179,9 +179,8 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   t.beats = ((loc - tcdm_base_ + cmd.size - 1) >> 2) - t.first_word + 1;
   seek(t, t.next, 0);
   t.front = t.next;
-  t.wake = t.next.ready;
-  next_at_ = std::min(next_at_, t.wake);
   queue_.push_back(std::move(t));
+  refresh();
   ++stats_.transfers;
   stats_.bytes += cmd.size;
   (cmd.ext2loc ? stats_.bytes_to_l1 : stats_.bytes_to_l2) += cmd.size;
@@ -193,7 +192,7 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   if (on_activity_) on_activity_();
 }
 
-void Mchan::seek(const Transfer& t, BeatClock& c, uint32_t beat) const {
+[[gnu::always_inline]] inline void Mchan::seek(const Transfer& t, BeatClock& c, uint32_t beat) const {
   c.beat = beat;
   if (!t.cmd.ext2loc) {
     c.ready = t.start;
@@ -213,17 +212,23 @@ uint64_t Mchan::end_cycle(const Transfer& t) const {
 
 uint64_t Mchan::next_cycle(uint64_t now) const { return queue_.empty() ? UINT64_MAX : std::max(next_at_, now); }
 
-void Mchan::refresh() {
-  next_at_ = end_at_ = UINT64_MAX;
-  for (const Transfer& t : queue_) {
-    next_at_ = std::min(next_at_, t.wake);
-    if (t.next.beat == t.beats) end_at_ = std::min(end_at_, t.wake);
+void Mchan::refresh(bool ends) {
+  uint64_t r = UINT64_MAX;
+  for (size_t i = queue_.size(); i-- > 0;) {
+    Transfer& t = queue_[i];
+    if (t.next.beat < t.beats) r = std::min(r, t.next.ready);
+    t.rest_ready = r;
   }
+  if (ends) {
+    end_at_ = UINT64_MAX;
+    for (const Transfer& t : queue_)
+      if (t.next.beat == t.beats) end_at_ = std::min(end_at_, end_cycle(t));
+  }
+  next_at_ = std::min(r, end_at_);
 }
 
-void Mchan::move_beat(Transfer& t, uint32_t beat) {
+[[gnu::always_inline]] inline void Mchan::move_beat(Transfer& t, uint32_t beat) {
   ++stats_.beats;
-  uint8_t* l1 = tcdm_.data();
   const uint32_t word = (t.first_word + beat) * 4;  // L1 offset of the beat's word
   const uint32_t j = beat * 4 - t.head;             // its first byte, as an offset in the transfer
   if ((beat != 0 || t.head == 0) && j + 4 <= t.cmd.size) {
@@ -231,23 +236,27 @@ void Mchan::move_beat(Transfer& t, uint32_t beat) {
     uint32_t ext_off = j;
     if (t.cmd.two_d) {
       const uint32_t in_line = j % t.line;
-      if (in_line + 4 <= t.line) ext_off = (j / t.line) * t.stride + in_line;
-      else ext_off = UINT32_MAX;
+      if (in_line + 4 > t.line) return move_piecewise(t, word);
+      ext_off = (j / t.line) * t.stride + in_line;
     }
-    if (ext_off != UINT32_MAX) {
-      uint8_t* host = t.ext_host + ext_off;
-      if (t.cmd.ext2loc) {
-        std::memcpy(l1 + word, host, 4);
-        tcdm_.note_store(word, 4);
-      } else {
-        std::memcpy(host, l1 + word, 4);
-        t.ext_ram->note_store(t.ext_ram_offset + ext_off, 4);
-      }
-      stats_.bytes_moved += 4;
-      return;
+    uint8_t* host = t.ext_host + ext_off;
+    uint8_t* l1 = tcdm_.data() + word;
+    if (t.cmd.ext2loc) {
+      std::memcpy(l1, host, 4);
+      tcdm_.note_store(word, 4);
+    } else {
+      std::memcpy(host, l1, 4);
+      t.ext_ram->note_store(t.ext_ram_offset + ext_off, 4);
     }
+    stats_.bytes_moved += 4;
+    return;
   }
-  // The transfer's first or last word, or a word across external lines: piece by piece.
+  move_piecewise(t, word);
+}
+
+// The transfer's first or last word, or a word across external lines: piece by piece.
+void Mchan::move_piecewise(Transfer& t, uint32_t word) {
+  uint8_t* l1 = tcdm_.data();
   const uint32_t loc_off = t.cmd.loc - tcdm_base_;
   const uint32_t lo = std::max(word, loc_off), hi = std::min(word + 4, loc_off + t.cmd.size);
   for (uint32_t p = lo; p < hi;) {
@@ -277,6 +286,7 @@ unsigned Mchan::select_beats(uint64_t now) {
   unsigned port = 0;
   for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
     Transfer& t = queue_[i];
+    if (t.rest_ready > now) break;  // no transfer from here on has a beat ready
     if (t.next.beat == t.beats || t.next.ready > now) continue;
     if (now < t.before_front_ready) {  // an earlier cycle than the last call's: start again
       t.front = t.next;
@@ -312,6 +322,18 @@ uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned fir
   return ports == 0 ? 0 : (1u << ports) - 1u;
 }
 
+[[gnu::always_inline]] inline void Mchan::settle(Transfer& t) {
+  const unsigned done = static_cast<unsigned>(std::countr_one(t.ahead_done));
+  if (done == 0) return;
+  t.ahead_done = done == 32 ? 0 : t.ahead_done >> done;
+  if (t.next.beat + done == t.beats) {
+    t.next.beat = t.beats;
+    end_at_ = std::min(end_at_, end_cycle(t));
+  } else {
+    seek(t, t.next, t.next.beat + done);
+  }
+}
+
 void Mchan::commit(uint64_t now, uint32_t posted, uint32_t lost) {
   const uint32_t granted = posted & ~lost;
   stats_.beat_conflicts += static_cast<unsigned>(std::popcount(posted & lost));
@@ -326,20 +348,8 @@ void Mchan::commit(uint64_t now, uint32_t posted, uint32_t lost) {
     for (uint32_t p = granted; p != 0; p &= p - 1) settle(queue_[ports_[std::countr_zero(p)].transfer]);
     refresh();
   }
-  finish(now + 1);  // (also with no beat: a LOC2EXT transfer whose write response is due)
-}
-
-void Mchan::settle(Transfer& t) {
-  const unsigned done = static_cast<unsigned>(std::countr_one(t.ahead_done));
-  if (done == 0) return;
-  t.ahead_done = done == 32 ? 0 : t.ahead_done >> done;
-  if (t.next.beat + done == t.beats) {
-    t.next.beat = t.beats;
-    t.wake = end_cycle(t);
-  } else {
-    seek(t, t.next, t.next.beat + done);
-    t.wake = t.next.ready;
-  }
+  // (also with no beat: a LOC2EXT transfer whose write response is due)
+  if (end_at_ <= now + 1) finish(now + 1);
 }
 
 bool Mchan::finish(uint64_t cycle) {
@@ -372,7 +382,7 @@ void Mchan::end_transfer(size_t i, uint64_t end) {
     if (cmd.irq) notify_(channel, mask, end, kEventIrq);  // ILE: the DMA IRQ line
   }
   queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
-  refresh();
+  refresh(true);
   // A core whose command was back-pressured replays its store now.
   if (waiting_ != 0 && wake_) {
     uint32_t w = waiting_;

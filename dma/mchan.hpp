@@ -193,8 +193,9 @@ class Mchan {
     BeatClock front;
     uint64_t before_front_ready = 0;
     uint64_t last_beat_cycle = 0;
-    /// next.ready while beats are left, then the end (end_cycle()): the transfer's next_cycle().
-    uint64_t wake = 0;
+    /// The earliest next.ready of the transfers from this one to the end of the queue that have
+    /// beats left (UINT64_MAX if none): select_beats() stops at the first one after `now`.
+    uint64_t rest_ready = UINT64_MAX;
   };
   class Window final : public memory::Device {
    public:
@@ -220,12 +221,14 @@ class Mchan {
   /// Moves c to `beat` (>= c.beat, < t.beats) and sets c.ready: the cycle the beat's bytes are
   /// there, the EXT2LOC side of the timing rules above (LOC2EXT: the transfer's start).
   void seek(const Transfer& t, BeatClock& c, uint32_t beat) const;
-  /// After beats of t were granted: moves next past the done beats and updates t.wake.
+  /// After beats of t were granted: moves next past the done beats (and end_at_ if none is left).
   void settle(Transfer& t);
-  /// Recomputes next_at_ and end_at_ from the queue.
-  void refresh();
+  /// Recomputes rest_ready and next_at_ from the queue (and end_at_ with `ends`).
+  void refresh(bool ends = false);
   uint64_t end_cycle(const Transfer& t) const;
   void move_beat(Transfer& t, uint32_t beat);
+  /// move_beat() of a beat that is not one whole word of the transfer and of one external line.
+  void move_piecewise(Transfer& t, uint32_t word);
   /// Ends the transfers done by `cycle`; true if one ended.
   bool finish(uint64_t cycle);
   /// Ends queue_[i] at cycle `end`: the observer, the counter, the events, the back-pressured cores.
@@ -255,7 +258,7 @@ class Mchan {
   };
   PortBeat ports_[8]{};
   uint64_t l2_free_ = 0;  ///< first cycle the L2 side is free
-  uint64_t next_at_ = UINT64_MAX;  ///< the earliest wake of the queue (next_cycle() before `now`)
+  uint64_t next_at_ = UINT64_MAX;  ///< next_cycle() before `now`: the earliest rest_ready or end_at_
   uint64_t end_at_ = UINT64_MAX;   ///< the earliest end of a transfer whose beats are all done
   bool functional_ = false;
   Stats stats_;

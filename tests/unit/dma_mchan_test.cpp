@@ -95,8 +95,9 @@ TEST(Mchan, BankConflictWithACoreCostsTheDmaOrTheCoreByRoundRobin) {
   EXPECT_EQ(f.m->stats().beat_conflicts, 0u);
 }
 
-// The engine keeps each transfer's next ready beat and the queue's earliest one: a transfer queued
-// while another waits for its data must bring next_cycle() forward, and both keep their own beats.
+// The engine keeps each transfer's next ready beat, the earliest one from it to the end of the
+// queue, and the queue's: a transfer queued while another waits for its data must bring
+// next_cycle() forward and be served before the older one, and both keep their own beats.
 TEST(Mchan, ATransferQueuedWhileAnotherWaitsForItsDataGoesFirst) {
   Fixture f;
   cluster::TcdmInterconnect xbar(8 + f.cfg.tcdm_ports);
