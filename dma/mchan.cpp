@@ -140,9 +140,9 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   }
   uint32_t lines = static_cast<uint32_t>(ceil_div(cmd.size, line));
   uint64_t ext_last = uint64_t{cmd.ext} + uint64_t{lines - 1} * stride + (cmd.size - uint64_t{lines - 1} * line);
-  if (ext_last > (uint64_t{1} << 32) ||
-      ext_.find_ram(cmd.ext, static_cast<uint32_t>(ext_last - cmd.ext)) == nullptr)
-    fault(ch, cmd, now, "the external range is not in L2 or another memory the DMA reaches");
+  const memory::Window* ext_window =
+      ext_last > (uint64_t{1} << 32) ? nullptr : ext_.find_ram(cmd.ext, static_cast<uint32_t>(ext_last - cmd.ext));
+  if (ext_window == nullptr) fault(ch, cmd, now, "the external range is not in L2 or another memory the DMA reaches");
   Channel& c = channels_[ch];
   if (c.queued >= config_.queue_per_core || queue_.size() >= config_.queue_global)
     fault(ch, cmd, now, "queue overflow");
@@ -156,6 +156,11 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   ++outstanding_[counter];
   busy_counters_ |= 1u << counter;
   t.queued_at = now;
+  t.ext_host = ext_window->host + (cmd.ext - ext_window->base);
+  t.ext_ram = ext_window->ram;
+  t.ext_ram_offset = ext_window->ram_offset + (cmd.ext - ext_window->base);
+  t.line = line;
+  t.stride = stride;
   t.start = std::max(now, l2_free_);
   // Bursts: each external line is cut into bursts of burst_bytes; each one holds the L2 side
   // ceil(len / B) cycles, and its data flows l2_latency cycles after its issue.
@@ -164,14 +169,18 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
     uint32_t line_left = line - off % line;
     uint32_t len = std::min({config_.burst_bytes, line_left, cmd.size - off});
     off += len;
-    t.bursts.push_back({off, issue});
+    t.bursts.push_back({off - len, off, issue});
     issue += ceil_div(len, config_.l2_bytes_per_cycle);
   }
   t.l2_done = issue;
   l2_free_ = issue;
   t.first_word = (loc - tcdm_base_) >> 2;
+  t.head = (loc - tcdm_base_) & 3;
   t.beats = ((loc - tcdm_base_ + cmd.size - 1) >> 2) - t.first_word + 1;
+  seek(t, t.next, 0);
+  t.front = t.next;
   queue_.push_back(std::move(t));
+  refresh();
   ++stats_.transfers;
   stats_.bytes += cmd.size;
   (cmd.ext2loc ? stats_.bytes_to_l1 : stats_.bytes_to_l2) += cmd.size;
@@ -183,16 +192,17 @@ void Mchan::push(unsigned ch, unsigned counter, const MchanCommand& cmd, uint64_
   if (on_activity_) on_activity_();
 }
 
-uint64_t Mchan::beat_ready(const Transfer& t, uint32_t beat) const {
-  if (!t.cmd.ext2loc) return t.start;
+[[gnu::always_inline]] inline void Mchan::seek(const Transfer& t, BeatClock& c, uint32_t beat) const {
+  c.beat = beat;
+  if (!t.cmd.ext2loc) {
+    c.ready = t.start;
+    return;
+  }
   // The beat's last byte, as an offset from the transfer's first byte.
-  uint32_t loc_off = t.cmd.loc - tcdm_base_;
-  uint32_t word_end = (t.first_word + beat + 1) * 4;
-  uint32_t last = std::min(word_end, loc_off + t.cmd.size) - loc_off - 1;
-  unsigned b = t.burst_cursor;
-  while (t.bursts[b].loc_end <= last) ++b;
-  uint32_t burst_begin = b == 0 ? 0 : t.bursts[b - 1].loc_end;
-  return t.bursts[b].data_at + config_.l2_latency + (last - burst_begin) / config_.l2_bytes_per_cycle;
+  const uint32_t last = std::min((beat + 1) * 4 - t.head, t.cmd.size) - 1;
+  while (t.bursts[c.burst].loc_end <= last) ++c.burst;
+  const Burst& b = t.bursts[c.burst];
+  c.ready = b.data_at + config_.l2_latency + (last - b.loc_begin) / config_.l2_bytes_per_cycle;
 }
 
 uint64_t Mchan::end_cycle(const Transfer& t) const {
@@ -200,52 +210,103 @@ uint64_t Mchan::end_cycle(const Transfer& t) const {
   return std::max(t.last_beat_cycle + 1, t.l2_done) + config_.l2_latency;
 }
 
-uint64_t Mchan::next_cycle(uint64_t now) const {
-  uint64_t n = UINT64_MAX;
-  for (const Transfer& t : queue_) {
-    uint64_t c = t.next_beat < t.beats ? beat_ready(t, t.next_beat) : end_cycle(t);
-    n = std::min(n, std::max(c, now));
+uint64_t Mchan::next_cycle(uint64_t now) const { return queue_.empty() ? UINT64_MAX : std::max(next_at_, now); }
+
+void Mchan::refresh(bool ends) {
+  uint64_t r = UINT64_MAX;
+  for (size_t i = queue_.size(); i-- > 0;) {
+    Transfer& t = queue_[i];
+    if (t.next.beat < t.beats) r = std::min(r, t.next.ready);
+    t.rest_ready = r;
   }
-  return n;
+  if (ends) {
+    end_at_ = UINT64_MAX;
+    for (const Transfer& t : queue_)
+      if (t.next.beat == t.beats) end_at_ = std::min(end_at_, end_cycle(t));
+  }
+  next_at_ = std::min(r, end_at_);
 }
 
-void Mchan::move_beat(Transfer& t, uint32_t beat) {
-  uint32_t loc_off = t.cmd.loc - tcdm_base_;
-  uint32_t word = t.first_word + beat;
-  uint32_t lo = std::max(word * 4, loc_off), hi = std::min(word * 4 + 4, loc_off + t.cmd.size);
-  uint8_t* l1 = tcdm_.data();
-  uint32_t line = t.cmd.two_d ? t.cmd.len : t.cmd.size, stride = t.cmd.two_d ? t.cmd.stride : t.cmd.size;
-  for (uint32_t p = lo; p < hi;) {
-    uint32_t j = p - loc_off;  // offset in the transfer
-    uint32_t in_line = j % line;
-    uint32_t n = std::min(hi - p, line - in_line);
-    uint32_t ext = t.cmd.ext + (j / line) * stride + in_line;
-    const memory::Window* w = ext_.find_ram(ext, n);
-    uint8_t* host = w->host + (ext - w->base);
+[[gnu::always_inline]] inline void Mchan::move_beat(Transfer& t, uint32_t beat) {
+  ++stats_.beats;
+  const uint32_t word = (t.first_word + beat) * 4;  // L1 offset of the beat's word
+  const uint32_t j = beat * 4 - t.head;             // its first byte, as an offset in the transfer
+  if ((beat != 0 || t.head == 0) && j + 4 <= t.cmd.size) {
+    // A whole word of the transfer, and (2D) of one external line: one 4-byte copy.
+    uint32_t ext_off = j;
+    if (t.cmd.two_d) {
+      const uint32_t in_line = j % t.line;
+      if (in_line + 4 > t.line) return move_piecewise(t, word);
+      ext_off = (j / t.line) * t.stride + in_line;
+    }
+    uint8_t* host = t.ext_host + ext_off;
+    uint8_t* l1 = tcdm_.data() + word;
     if (t.cmd.ext2loc) {
-      std::memcpy(l1 + p, host, n);
+      std::memcpy(l1, host, 4);
+      tcdm_.note_store(word, 4);
+    } else {
+      std::memcpy(host, l1, 4);
+      t.ext_ram->note_store(t.ext_ram_offset + ext_off, 4);
+    }
+    stats_.bytes_moved += 4;
+    return;
+  }
+  move_piecewise(t, word);
+}
+
+// The transfer's first or last word, or a word across external lines: piece by piece.
+void Mchan::move_piecewise(Transfer& t, uint32_t word) {
+  uint8_t* l1 = tcdm_.data();
+  const uint32_t loc_off = t.cmd.loc - tcdm_base_;
+  const uint32_t lo = std::max(word, loc_off), hi = std::min(word + 4, loc_off + t.cmd.size);
+  for (uint32_t p = lo; p < hi;) {
+    const uint32_t jp = p - loc_off;  // offset in the transfer
+    const uint32_t in_line = jp % t.line;
+    const uint32_t n = std::min(hi - p, t.line - in_line);
+    const uint32_t ext_off = (jp / t.line) * t.stride + in_line;
+    if (t.cmd.ext2loc) {
+      std::memcpy(l1 + p, t.ext_host + ext_off, n);
       tcdm_.note_store(p, n);
     } else {
-      std::memcpy(host, l1 + p, n);
-      w->ram->note_store(w->ram_offset + (ext - w->base), n);
+      std::memcpy(t.ext_host + ext_off, l1 + p, n);
+      t.ext_ram->note_store(t.ext_ram_offset + ext_off, n);
     }
     p += n;
   }
   stats_.bytes_moved += hi > lo ? hi - lo : 0;
-  ++stats_.beats;
 }
 
 // The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
 // and returns how many.
+// The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
+// and returns how many. A transfer's beats are ready in order (a later beat's bytes never arrive
+// earlier), so its candidates are the beats not done from next.beat up to the first one not ready,
+// at most 32 ahead.
 unsigned Mchan::select_beats(uint64_t now) {
   unsigned port = 0;
   for (unsigned i = 0; i < queue_.size() && port < config_.tcdm_ports; ++i) {
     Transfer& t = queue_[i];
-    for (uint32_t k = 0; k < 32 && t.next_beat + k < t.beats && port < config_.tcdm_ports; ++k) {
-      if (t.ahead_done & (1u << k)) continue;
-      uint32_t beat = t.next_beat + k;
-      if (beat_ready(t, beat) > now) break;
-      ports_[port] = {i, beat};
+    if (t.rest_ready > now) break;  // no transfer from here on has a beat ready
+    if (t.next.beat == t.beats || t.next.ready > now) continue;
+    if (now < t.before_front_ready) {  // an earlier cycle than the last call's: start again
+      t.front = t.next;
+      t.before_front_ready = 0;
+    }
+    if (!t.cmd.ext2loc) {
+      t.front.beat = t.beats;  // every beat is ready from the start
+    } else {
+      while (t.front.beat < t.beats && t.front.ready <= now) {
+        t.before_front_ready = t.front.ready;
+        if (t.front.beat + 1 == t.beats)
+          ++t.front.beat;
+        else
+          seek(t, t.front, t.front.beat + 1);
+      }
+    }
+    const uint32_t n = std::min(t.front.beat - t.next.beat, 32u);
+    uint32_t candidates = (n == 32 ? ~0u : (1u << n) - 1u) & ~t.ahead_done;
+    for (; candidates != 0 && port < config_.tcdm_ports; candidates &= candidates - 1) {
+      ports_[port] = {i, t.next.beat + static_cast<uint32_t>(std::countr_zero(candidates))};
       ++port;
     }
   }
@@ -261,38 +322,42 @@ uint32_t Mchan::post(uint64_t now, cluster::TcdmInterconnect& xbar, unsigned fir
   return ports == 0 ? 0 : (1u << ports) - 1u;
 }
 
+[[gnu::always_inline]] inline void Mchan::settle(Transfer& t) {
+  const unsigned done = static_cast<unsigned>(std::countr_one(t.ahead_done));
+  if (done == 0) return;
+  t.ahead_done = done == 32 ? 0 : t.ahead_done >> done;
+  if (t.next.beat + done == t.beats) {
+    t.next.beat = t.beats;
+    end_at_ = std::min(end_at_, end_cycle(t));
+  } else {
+    seek(t, t.next, t.next.beat + done);
+  }
+}
+
 void Mchan::commit(uint64_t now, uint32_t posted, uint32_t lost) {
-  for (uint32_t p = posted; p != 0; p &= p - 1) {
-    unsigned port = static_cast<unsigned>(std::countr_zero(p));
-    if (lost & (1u << port)) {
-      ++stats_.beat_conflicts;
-      continue;
-    }
-    Transfer& t = queue_[ports_[port].transfer];
-    uint32_t beat = ports_[port].beat;
-    move_beat(t, beat);
-    t.ahead_done |= 1u << (beat - t.next_beat);
+  const uint32_t granted = posted & ~lost;
+  stats_.beat_conflicts += static_cast<unsigned>(std::popcount(posted & lost));
+  for (uint32_t p = granted; p != 0; p &= p - 1) {
+    const PortBeat& pb = ports_[std::countr_zero(p)];
+    Transfer& t = queue_[pb.transfer];
+    move_beat(t, pb.beat);
+    t.ahead_done |= 1u << (pb.beat - t.next.beat);
     t.last_beat_cycle = now;
   }
-  for (Transfer& t : queue_) {
-    while (t.ahead_done & 1u) {
-      t.ahead_done >>= 1;
-      ++t.next_beat;
-    }
-    if (t.next_beat < t.beats && t.ahead_done == 0) {
-      uint32_t last = std::min((t.first_word + t.next_beat + 1) * 4, t.cmd.loc - tcdm_base_ + t.cmd.size) -
-                      (t.cmd.loc - tcdm_base_) - 1;
-      while (t.bursts[t.burst_cursor].loc_end <= last) ++t.burst_cursor;
-    }
+  if (granted != 0) {
+    for (uint32_t p = granted; p != 0; p &= p - 1) settle(queue_[ports_[std::countr_zero(p)].transfer]);
+    refresh();
   }
-  finish(now + 1);
+  // (also with no beat: a LOC2EXT transfer whose write response is due)
+  if (end_at_ <= now + 1) finish(now + 1);
 }
 
 bool Mchan::finish(uint64_t cycle) {
+  if (end_at_ > cycle) return false;
   bool any = false;
   for (size_t i = 0; i < queue_.size();) {
     Transfer& t = queue_[i];
-    if (t.next_beat < t.beats || end_cycle(t) > cycle) {
+    if (t.next.beat < t.beats || end_cycle(t) > cycle) {
       ++i;
       continue;
     }
@@ -317,6 +382,7 @@ void Mchan::end_transfer(size_t i, uint64_t end) {
     if (cmd.irq) notify_(channel, mask, end, kEventIrq);  // ILE: the DMA IRQ line
   }
   queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
+  refresh(true);
   // A core whose command was back-pressured replays its store now.
   if (waiting_ != 0 && wake_) {
     uint32_t w = waiting_;
@@ -326,19 +392,16 @@ void Mchan::end_transfer(size_t i, uint64_t end) {
 }
 
 void Mchan::move_all(const Transfer& t) {
-  const uint32_t line = t.cmd.two_d ? t.cmd.len : t.cmd.size, stride = t.cmd.two_d ? t.cmd.stride : t.cmd.size;
   const uint32_t loc_off = t.cmd.loc - tcdm_base_;
-  for (uint32_t j = 0; j < t.cmd.size; j += line) {
-    const uint32_t n = std::min(line, t.cmd.size - j);
-    const uint32_t ext = t.cmd.ext + (j / line) * stride;
-    const memory::Window* w = ext_.find_ram(ext, n);  // (push checked the whole range)
-    uint8_t* host = w->host + (ext - w->base);
+  for (uint32_t j = 0; j < t.cmd.size; j += t.line) {
+    const uint32_t n = std::min(t.line, t.cmd.size - j);
+    const uint32_t ext_off = (j / t.line) * t.stride;
     if (t.cmd.ext2loc) {
-      std::memcpy(tcdm_.data() + loc_off + j, host, n);
+      std::memcpy(tcdm_.data() + loc_off + j, t.ext_host + ext_off, n);
       tcdm_.note_store(loc_off + j, n);
     } else {
-      std::memcpy(host, tcdm_.data() + loc_off + j, n);
-      w->ram->note_store(w->ram_offset + (ext - w->base), n);
+      std::memcpy(t.ext_host + ext_off, tcdm_.data() + loc_off + j, n);
+      t.ext_ram->note_store(t.ext_ram_offset + ext_off, n);
     }
   }
   stats_.bytes_moved += t.cmd.size;
