@@ -117,6 +117,22 @@ void expect_runs_agree(const Program& p) {
   for (uint64_t limit : {1u, 2u, 4u, 9u}) expect_same(run_program(p, 3, limit), stepped, "stops at accesses");
 }
 
+// expect_runs_agree with each data-access latency in turn.
+void expect_runs_agree_with_latencies(Program p, std::initializer_list<uint32_t> latencies) {
+  for (uint32_t latency : latencies) {
+    p.latency = latency;
+    expect_runs_agree(p);
+  }
+}
+
+// The program run once on `h` (single-cycle memory): the superblock entries it left.
+const sim::Superblock* sums_after_a_run(const Program& p, CoreHarness& h) {
+  p.build(h);
+  h.core().reset(B);
+  h.core().run(200000);
+  return h.cache().sums();
+}
+
 constexpr uint32_t kData = CoreHarness::kData;
 
 // 16 data words (i * mul + add) for a loop over them: x10 points at them, x11 counts them.
@@ -245,15 +261,9 @@ TEST(Superblock, PairsOfAccessesAgreeWithTheStep) {
                bne(11, 0, -36),
                kEbreak});
   };
-  for (uint32_t latency : {1u, 3u}) {
-    p.latency = latency;
-    expect_runs_agree(p);
-  }
+  expect_runs_agree_with_latencies(p, {1u, 3u});
   CoreHarness h;
-  p.build(h);
-  h.core().reset(B);
-  h.core().run(200000);
-  const sim::Superblock* sums = h.cache().sums();
+  const sim::Superblock* sums = sums_after_a_run(p, h);
   EXPECT_EQ(sums[0].state, sim::Superblock::kPair);
   EXPECT_EQ(sums[0].insns, 3u);  // the two loads and the add (the store, an access, ends it)
   EXPECT_EQ(sums[2].state, sim::Superblock::kLine);  // the second access's own entry
@@ -278,10 +288,7 @@ TEST(Superblock, APairsSecondAccessOnTheSlowPathAgreesWithTheStep) {
                bne(11, 0, -44),
                kEbreak});
   };
-  for (uint32_t latency : {1u, 2u}) {
-    p.latency = latency;
-    expect_runs_agree(p);
-  }
+  expect_runs_agree_with_latencies(p, {1u, 2u});
   EXPECT_EQ(run_program(p, 0).regs[13], 16u * 2u);
 }
 
@@ -298,15 +305,9 @@ TEST(Superblock, AnAccessBeforeAPairStaysAlone) {
                bne(11, 0, -32),                        // to the first access
                kEbreak});
   };
-  for (uint32_t latency : {1u, 3u}) {
-    p.latency = latency;
-    expect_runs_agree(p);
-  }
+  expect_runs_agree_with_latencies(p, {1u, 3u});
   CoreHarness h;
-  p.build(h);
-  h.core().reset(B);
-  h.core().run(200000);
-  const sim::Superblock* sums = h.cache().sums();
+  const sim::Superblock* sums = sums_after_a_run(p, h);
   EXPECT_EQ(sums[4].state, sim::Superblock::kPair);  // the second and third accesses
   EXPECT_EQ(sums[2].insns, 1u);                      // the first, stepped
 }
