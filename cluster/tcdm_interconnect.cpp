@@ -21,14 +21,9 @@ uint32_t TcdmInterconnect::arbitrate() {
       // The first requester at or after the bank's priority pointer, wrapping around.
       const uint32_t at_or_after = static_cast<uint32_t>(req & ~((uint64_t{1} << next_priority_[b]) - 1));
       if (at_or_after != 0) winner = static_cast<unsigned>(std::countr_zero(at_or_after));
-      const uint32_t lost = req & ~(1u << winner);
-      losers |= lost;
-      // (a loop, not std::popcount: without -mpopcnt that is a library call, and a bank rarely
-      // has more than two or three losers)
-      for (uint32_t l = lost; l != 0; l &= l - 1) ++banks_[b].conflicts;
+      losers |= req & ~(1u << winner);
     }
     next_priority_[b] = static_cast<uint8_t>(winner + 1);
-    ++banks_[b].accesses;
   }
   busy_banks_ = 0;
   return losers;

@@ -40,9 +40,7 @@ class TcdmInterconnect {
   void grant_distinct(uint32_t requesters, const std::array<uint8_t, kMaxRequesters>& bank_of_requester) {
     for (uint32_t r = requesters; r != 0; r &= r - 1) {
       const unsigned q = static_cast<unsigned>(__builtin_ctz(r));
-      const unsigned b = bank_of_requester[q];
-      next_priority_[b] = static_cast<uint8_t>(q + 1);
-      ++banks_[b].accesses;
+      next_priority_[bank_of_requester[q]] = static_cast<uint8_t>(q + 1);
     }
   }
   /// Drops the posted requests without arbitrating (a cycle with a single requester).
@@ -51,14 +49,8 @@ class TcdmInterconnect {
     busy_banks_ = 0;
   }
 
-  /// Counted over arbitrated cycles (cycles with two or more requesters). Per requester, the grants
-  /// and losses are arbitrate()'s masks: the cluster counts every access per core and bank
-  /// (Cluster::bank_accesses) and every lost cycle as the core's TCDM-conflict stall.
-  struct BankStats {
-    uint64_t accesses = 0;
-    uint64_t conflicts = 0;  ///< requests that lost (one per losing requester per cycle)
-  };
-  const BankStats& bank_stats(unsigned b) const { return banks_[b]; }
+  // No counters here: the cluster counts every access per core and bank (Cluster::bank_accesses)
+  // and every lost cycle as the core's TCDM-conflict stall, from arbitrate()'s masks.
   unsigned requesters() const { return nreq_; }
 
  private:
@@ -68,7 +60,6 @@ class TcdmInterconnect {
   /// after nreq_, so the search wraps to the lowest one: the same grant, with no wrap to compute).
   std::array<uint8_t, kBanks> next_priority_{};
   uint32_t busy_banks_ = 0;
-  std::array<BankStats, kBanks> banks_{};
 };
 
 }  // namespace gap8::cluster

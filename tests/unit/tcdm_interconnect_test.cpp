@@ -19,11 +19,13 @@ struct Request {
   unsigned bank;
 };
 
+using BankLosses = std::array<unsigned, TcdmInterconnect::kBanks>;
+
 // Runs the script: each cycle's requests, plus the retries of the previous cycle's losers (a loser
 // keeps its bank, as a stalled core does). Returns the grant log, one "cycle:requester@bank" entry
-// per grant, in bank order within a cycle.
+// per grant, in bank order within a cycle; `losses` (if given) counts the lost requests per bank.
 std::vector<std::string> run(TcdmInterconnect& x, const std::vector<std::vector<Request>>& script,
-                             unsigned extra_cycles = 8) {
+                             BankLosses* losses = nullptr, unsigned extra_cycles = 8) {
   std::vector<std::string> log;
   std::vector<Request> pending;
   for (unsigned cycle = 0; cycle < script.size() + extra_cycles; ++cycle) {
@@ -35,9 +37,10 @@ std::vector<std::string> run(TcdmInterconnect& x, const std::vector<std::vector<
     pending.clear();
     std::vector<std::pair<unsigned, unsigned>> granted;  // (bank, requester)
     for (const Request& r : now) {
-      if (losers & (1u << r.requester))
+      if (losers & (1u << r.requester)) {
         pending.push_back(r);
-      else
+        if (losses != nullptr) ++(*losses)[r.bank];
+      } else
         granted.push_back({r.bank, r.requester});
     }
     std::sort(granted.begin(), granted.end());
@@ -59,14 +62,15 @@ TEST(TcdmInterconnect, BankOfIsWordInterleaved) {
 TEST(TcdmInterconnect, DistinctBanksAreAllGrantedInOneCycle) {
   TcdmInterconnect x(8);
   std::vector<std::vector<Request>> script = {{{0, 0}, {1, 1}, {2, 2}, {3, 15}}};
-  EXPECT_EQ(run(x, script), (std::vector<std::string>{"0:0@0", "0:1@1", "0:2@2", "0:3@15"}));
-  EXPECT_EQ(x.bank_stats(0).conflicts, 0u);
+  BankLosses losses{};
+  EXPECT_EQ(run(x, script, &losses), (std::vector<std::string>{"0:0@0", "0:1@1", "0:2@2", "0:3@15"}));
+  EXPECT_EQ(losses, BankLosses{});
 }
 
 TEST(TcdmInterconnect, GrantDistinctIsPostThenArbitrate) {
   // Two interconnects see the same cycles of distinct-bank requests, one through post() and
   // arbitrate(), the other through grant_distinct(); then the same conflicting cycles, whose grants
-  // show the round-robin pointers. Counters and grants must agree.
+  // show the round-robin pointers. The grants must agree.
   TcdmInterconnect a(8), b(8);
   const std::vector<std::vector<Request>> distinct = {{{0, 3}, {5, 7}, {6, 0}}, {{1, 3}, {2, 4}}, {{7, 7}, {4, 3}, {3, 12}}};
   for (const auto& cycle : distinct) {
@@ -84,10 +88,6 @@ TEST(TcdmInterconnect, GrantDistinctIsPostThenArbitrate) {
   const auto log = run(a, conflicts);
   EXPECT_EQ(run(b, conflicts), log);
   EXPECT_EQ(log.front(), "0:7@0");  // bank 0 last granted 6
-  for (unsigned bank = 0; bank < TcdmInterconnect::kBanks; ++bank) {
-    EXPECT_EQ(a.bank_stats(bank).accesses, b.bank_stats(bank).accesses) << bank;
-    EXPECT_EQ(a.bank_stats(bank).conflicts, b.bank_stats(bank).conflicts) << bank;
-  }
   EXPECT_EQ(log[1], "0:5@3");  // bank 3 last granted 4
   EXPECT_EQ(log[2], "0:3@7");  // bank 7 last granted 7: the pointer wraps
 }
@@ -97,10 +97,10 @@ TEST(TcdmInterconnect, OneBankServesOnePerCycleRoundRobin) {
   // Cores 0..3 all want bank 5 in cycle 0: granted one per cycle, in round-robin order from the
   // bank's pointer (0 at reset); each loser retries until granted.
   std::vector<std::vector<Request>> script = {{{0, 5}, {1, 5}, {2, 5}, {3, 5}}};
-  EXPECT_EQ(run(x, script), (std::vector<std::string>{"0:0@5", "1:1@5", "2:2@5", "3:3@5"}));
+  BankLosses losses{};
+  EXPECT_EQ(run(x, script, &losses), (std::vector<std::string>{"0:0@5", "1:1@5", "2:2@5", "3:3@5"}));
   // Conflicts: 3 losers in cycle 0, 2 in cycle 1, 1 in cycle 2.
-  EXPECT_EQ(x.bank_stats(5).conflicts, 6u);
-  EXPECT_EQ(x.bank_stats(5).accesses, 4u);
+  EXPECT_EQ(losses[5], 6u);
 }
 
 TEST(TcdmInterconnect, PriorityPointerMovesPastTheLastWinner) {
@@ -122,10 +122,11 @@ TEST(TcdmInterconnect, NewRequestersCompeteWithRetries) {
 TEST(TcdmInterconnect, IndependentBanksArbitrateIndependently) {
   TcdmInterconnect x(8);
   std::vector<std::vector<Request>> script = {{{0, 3}, {1, 3}, {2, 4}, {3, 4}, {4, 4}}};
-  EXPECT_EQ(run(x, script),
+  BankLosses losses{};
+  EXPECT_EQ(run(x, script, &losses),
             (std::vector<std::string>{"0:0@3", "0:2@4", "1:1@3", "1:3@4", "2:4@4"}));
-  EXPECT_EQ(x.bank_stats(3).conflicts, 1u);
-  EXPECT_EQ(x.bank_stats(4).conflicts, 3u);
+  EXPECT_EQ(losses[3], 1u);
+  EXPECT_EQ(losses[4], 3u);
 }
 
 TEST(TcdmInterconnect, RejectsBadRequesterCounts) {
