@@ -588,7 +588,13 @@ template <bool kStopAtMemory>
         // At its own start, as the step runs it (a device may read the clock; a fault names its PC).
         h.pc = apc;
         h.cycle += cost + 1;
-        a.exec(h, a);
+        try {
+          a.exec(h, a);
+        } catch (...) {  // a fault: the first access retired, as the step leaves it (the report's counts)
+          h.cycle -= cost + 1;
+          run_part(&d, b, pc, apc, cost);
+          throw;
+        }
         h.cycle -= cost + 1;
         h.x[0] = 0;
         const bool a_load = a.timing_class == static_cast<uint8_t>(TimingClass::kLoad);

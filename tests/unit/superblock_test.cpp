@@ -312,6 +312,38 @@ TEST(Superblock, AnAccessBeforeAPairStaysAlone) {
   EXPECT_EQ(sums[2].insns, 1u);                      // the first, stepped
 }
 
+// A pair's second access to unmapped memory: the run ends with the fault, and the core stands as
+// the step leaves it (the first access retired, the fault's PC at the second).
+TEST(Superblock, APairsSecondAccessFaultLeavesTheCoreAsTheStep) {
+  auto faulting = [](bool stepped, uint32_t latency) {
+    CoreHarness h({}, latency);
+    loop_data(h, 5, 3);
+    h.set(12, kData);
+    h.set(13, 3);
+    h.program({lw(5, 10, 0), lw(6, 12, 0),   // the pair; x12 turns unmapped on the third pass
+               addi(13, 13, -1),
+               bne(13, 0, 8),
+               lui(12, 0x30000),             // x12 = 0x30000000
+               jal(0, -20)});
+    h.core().reset(B);
+    EXPECT_THROW(
+        {
+          if (stepped) {
+            for (int n = 0; n < 1000; ++n) h.core().step();
+          } else {
+            h.core().run(200000);
+          }
+        },
+        std::exception);
+    return outcome(h, nullptr);
+  };
+  for (uint32_t latency : {1u, 3u}) {
+    const Outcome run = faulting(false, latency), step = faulting(true, latency);
+    expect_same(run, step, "fault");
+    EXPECT_EQ(run.pc, B + 4);  // the second access
+  }
+}
+
 // A store into code while it runs: the store is the first instruction of the superblock it
 // changes, and a later superblock summed before the store is dropped by it.
 TEST(Superblock, AStoreIntoItsCodeDropsIt) {
