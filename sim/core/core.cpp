@@ -470,29 +470,17 @@ inline const isa::DecodedInsn* next_slot(const isa::DecodedInsn& d) {
   return reinterpret_cast<const isa::DecodedInsn*>(reinterpret_cast<const char*>(&d) + d.slot_step);
 }
 
-// A pair's second access that took the memory's slow path (its semantics done; the first access's
-// record taken, its cycles beyond the sums in `cost`): the first as a part of its own, then the
-// second as finish_access does it after the step's issue. Returns the next PC.
-uint32_t Core::finish_second_access(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc, uint32_t cost) {
-  const isa::DecodedInsn& a = *next_slot(d);
-  const uint32_t apc = run_part(&d, b, pc, pc + d.len, cost);
-  finish_access(a, apc, issue_cost(a, apc));
-  return hart_.pc;
-}
-
-// The part [d, stop) of the superblock that starts at d (at pc, entry b), after the semantics and
-// access of d, or of d and the second access of its pair (`ran`: the last instruction run): the
-// other instructions of the part, then its sums (the difference of the two entries; stop continues
-// the superblock, so its own stall belongs to the part). h.cycle is d's start; `cost`: d's cycles
-// beyond the sums (its stall, icache, memory latency).
-uint32_t Core::run_part(const isa::DecodedInsn* ran, const Superblock& b, uint32_t pc, uint32_t stop_pc,
+// The part [d, stop) of the superblock that starts at d, after d's semantics and access: the
+// instructions of (d, stop), then the sums of the part (the difference of the two entries; stop
+// continues the superblock, so its own stall belongs to the part). h.cycle is d's start; `cost`:
+// d's cycles beyond the sums (its stall, icache, memory latency).
+uint32_t Core::run_part(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc, uint32_t stop_pc,
                         uint32_t cost) {
   isa::Hart& h = hart_;
   const uint32_t stop_hw = (stop_pc - pc) >> 1;
   const Superblock& e = *(&b + stop_hw);
-  const isa::DecodedInsn* before = ran;
-  for (const isa::DecodedInsn *p = next_slot(*ran), *const end = &code_slots_[(pc - code_base_) >> 1] + stop_hw;
-       p != end; p = next_slot(*p)) {
+  const isa::DecodedInsn* before = &d;
+  for (const isa::DecodedInsn *p = next_slot(d), *const end = &d + stop_hw; p != end; p = next_slot(*p)) {
     p->exec(h, *p);
     h.x[0] = 0;
     before = p;
@@ -547,7 +535,6 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
 // an access, before access_limit_ where the core stops at accesses). The whole superblock in the
 // common case; else the part the common case covers, the next instruction starting a superblock of
 // its own. Returns the PC of the next instruction.
-template <bool kStopAtMemory>
 [[gnu::always_inline]] inline uint32_t Core::run_superblock(const isa::DecodedInsn& d, const Superblock& b,
                                                            uint32_t pc) {
   isa::Hart& h = hart_;
@@ -567,7 +554,6 @@ template <bool kStopAtMemory>
   h.npc = pc + 2u * b.halfwords;  // the fall-through of the final branch or jump
   d.exec(h, d);
   h.x[0] = 0;
-  const isa::DecodedInsn* ran = &d;  // the last instruction run before the walk below
   const uint8_t cls = d.timing_class;
   if (cls == static_cast<uint8_t>(TimingClass::kLoad) || cls == static_cast<uint8_t>(TimingClass::kStore)) {
     const bool is_load = cls == static_cast<uint8_t>(TimingClass::kLoad);
@@ -576,39 +562,9 @@ template <bool kStopAtMemory>
       view_.take_access_record();  // memory latency alone, as the step counts it
       cost += record_cost(is_load, record);
       if (h.cycle + cost + b.cycles >= until_) [[unlikely]]
-        return count_access(d, is_load), run_part(&d, b, pc, pc + d.len, cost);
+        return count_access(d, is_load), run_part(d, b, pc, pc + d.len, cost);
     }
     ++(is_load ? stats_.loads : stats_.stores);
-    if constexpr (!kStopAtMemory) {
-      if (b.state == Superblock::kPair) {
-        // The pair's second access (dispatch steps the first where the core stops at accesses), as
-        // the first: its record, the run's limit again.
-        const isa::DecodedInsn& a = *next_slot(d);
-        const uint32_t apc = pc + d.len;
-        // At its own start, as the step runs it (a device may read the clock; a fault names its PC).
-        h.pc = apc;
-        h.cycle += cost + 1;
-        try {
-          a.exec(h, a);
-        } catch (...) {  // a fault: the first access retired, as the step leaves it (the report's counts)
-          h.cycle -= cost + 1;
-          run_part(&d, b, pc, apc, cost);
-          throw;
-        }
-        h.cycle -= cost + 1;
-        h.x[0] = 0;
-        const bool a_load = a.timing_class == static_cast<uint8_t>(TimingClass::kLoad);
-        if (const uint32_t record = view_.access_record(); record != 0) [[unlikely]] {
-          if (record & memory::AddressSpace::kSlowAccess) return finish_second_access(d, b, pc, cost);
-          view_.take_access_record();
-          cost += record_cost(a_load, record);
-          if (h.cycle + cost + b.cycles >= until_) [[unlikely]]
-            return count_access(a, a_load), run_part(&a, b, pc, apc + a.len, cost);
-        }
-        ++(a_load ? stats_.loads : stats_.stores);
-        ran = &a;
-      }
-    }
   }
   if (b.cross != 0 && icache_ != nullptr) [[unlikely]] {
     // The first new line here (most superblocks cross one at most), looked up at the start of its
@@ -616,16 +572,16 @@ template <bool kStopAtMemory>
     const uint32_t jpc = pc + 2u * b.cross;
     const uint64_t at = h.cycle + cost + b.cross_cycles;
     if (!icache_hit_again(jpc >> icache_shift_, at)) [[unlikely]]
-      return run_part(ran, b, pc, jpc, cost);
+      return run_part(d, b, pc, jpc, cost);
     if (b.flags & Superblock::kCrossesAgain) [[unlikely]] {
       const Superblock& e = *(&b + b.cross);
       if (const uint32_t stop = look_up_lines(e, jpc, at + e.own_stall); stop != 0)
-        return run_part(ran, b, pc, stop, cost);
+        return run_part(d, b, pc, stop, cost);
     }
   }
   h.cycle += cost + b.cycles;
   h.pc = last_pc;
-  for (const isa::DecodedInsn *p = next_slot(*ran), *const end = &d + b.halfwords; p != end; p = next_slot(*p)) {
+  for (const isa::DecodedInsn *p = next_slot(d), *const end = &d + b.halfwords; p != end; p = next_slot(*p)) {
     p->exec(h, *p);
     h.x[0] = 0;
   }
@@ -656,23 +612,15 @@ template <bool kStopAtMemory>
 // The instruction at slot `off` of the code window, in front of which the loop stands: its
 // superblock (summed on first use), or the step for an instruction that is none's (or the last of
 // one: a superblock of one instruction is the step).
-template <bool kStopAtMemory>
 [[gnu::always_inline]] inline uint32_t Core::dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc) {
-  // Where the core stops at accesses, a pair's first access runs as the step runs it, and the loop
-  // then stops in front of the second (the scheduler lets a core run through a second access too
-  // rarely for the pair's own tests to pay there). Elsewhere a pair is a superblock (kLine and
-  // kPair are the odd states).
-  const auto stepped = [&b] {
-    return (kStopAtMemory ? b.state != Superblock::kLine : (b.state & 1) == 0) || b.insns == 1;
-  };
-  if (stepped()) [[unlikely]] {
+  if (b.state != Superblock::kLine || b.insns == 1) [[unlikely]] {
     if (b.state == Superblock::kUnknown) sum_superblock(pc - code_base_);
-    if (stepped()) {
+    if (b.state != Superblock::kLine || b.insns == 1) {
       step_inline<false>(d, pc);
       return hart_.pc;
     }
   }
-  return run_superblock<kStopAtMemory>(d, b, pc);
+  return run_superblock(d, b, pc);
 }
 
 template <bool kTrace, bool kStopAtMemory>
@@ -732,7 +680,7 @@ template <bool kStopAtMemory>
         return;
       }
     }
-    pc = dispatch<kStopAtMemory>(d, b, pc);
+    pc = dispatch(d, b, pc);
   }
 }
 
@@ -917,11 +865,11 @@ template <bool kFromAccess>
           if (hart_.cycle >= until_) return;
           const uint32_t pc = hart_.pc;
           if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
-            dispatch<true>(*stop_slot_, *stop_sums_, pc);
+            dispatch(*stop_slot_, *stop_sums_, pc);
           } else {
             const isa::DecodedInsn& d = fetch_fast(pc);
             if (sums_ok_) [[likely]]
-              dispatch<true>(d, code_sums_[(pc - code_base_) >> 1], pc);
+              dispatch(d, code_sums_[(pc - code_base_) >> 1], pc);
             else
               step_inline<false>(d, pc);
           }

@@ -215,13 +215,10 @@ class Core {
   // Superblocks (sim/core/superblock.hpp).
   template <bool kStopAtMemory>
   void superblock_loop();
-  template <bool kStopAtMemory>
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
-  template <bool kStopAtMemory>
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
-  uint32_t run_part(const isa::DecodedInsn* ran, const Superblock& b, uint32_t pc, uint32_t stop_pc, uint32_t cost);
+  uint32_t run_part(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc, uint32_t stop_pc, uint32_t cost);
   uint32_t finish_access(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost);
-  uint32_t finish_second_access(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc, uint32_t cost);
   uint32_t look_up_lines(const Superblock& b, uint32_t pc, uint64_t at);
   uint32_t end_superblock_slow(const isa::DecodedInsn& d, const Superblock& b);
   void sum_superblock(uint32_t off);

@@ -55,7 +55,6 @@ void Core::sum_superblock(uint32_t off) {
   }
   const uint32_t span_end = off + Superblock::kMaxBytes;  // no instruction of it ends after this
   const isa::Hart& h = hart_;
-  const unsigned shift = code_cache_->sums_line_shift();
   std::array<uint32_t, Superblock::kMaxBytes / 2> members;
   unsigned n = 0;
   uint32_t tail = UINT32_MAX;  // the slot of an instruction already summed that the walk reached
@@ -71,13 +70,7 @@ void Core::sum_superblock(uint32_t off) {
     if (!decode_slot(next)) break;
     const isa::DecodedInsn& e = slots[next >> 1];
     if (next + e.len > span_end) break;
-    if (!timed_statically(e.timing_class) || (e.tags & isa::tag::kReadsPc)) break;
-    // A second access right after a first one that starts the superblock, in its line (a pair),
-    // unless it starts a pair itself.
-    if (is_access(e.timing_class) && (n != 1 || !is_access(d.timing_class) ||
-                                      ((pc >> shift) != ((pc + d.len) >> shift)) ||
-                                      sums[next >> 1].state == Superblock::kPair))
-      break;
+    if (!timed_statically(e.timing_class) || is_access(e.timing_class) || (e.tags & isa::tag::kReadsPc)) break;
     if (sums[next >> 1].state == Superblock::kLine) {
       // Continue it, unless the two would span too much, or another line of instructions (decoded
       // from the middle of one of these) already gave it a different stall after its predecessor.
@@ -90,6 +83,7 @@ void Core::sum_superblock(uint32_t off) {
     o = next;
   }
   // From the end back: each entry is its instruction plus the entry after it.
+  const unsigned shift = code_cache_->sums_line_shift();
   const isa::DecodedInsn* after_insn = tail != UINT32_MAX ? &slots[tail >> 1] : nullptr;
   Superblock* after = tail != UINT32_MAX ? &sums[tail >> 1] : nullptr;
   for (unsigned i = n; i-- > 0;) {
@@ -148,8 +142,7 @@ void Core::sum_superblock(uint32_t off) {
       e.cross_cycles = static_cast<uint16_t>(e.cycles - x.cycles - x.own_stall);
       if (x.cross != 0) e.flags |= Superblock::kCrossesAgain;
     }
-    e.state = after != nullptr && is_access(d.timing_class) && is_access(after_insn->timing_class) ? Superblock::kPair
-                                                                                                 : Superblock::kLine;
+    e.state = Superblock::kLine;
     after = &e;
     after_insn = &d;
   }

@@ -3,8 +3,7 @@
 //
 // A superblock is a run of instructions that follow each other in memory and whose cost does not
 // depend on their operands: simple ALU instructions, mul and mulh, loads and stores, branches and
-// jumps. It ends after a branch or a jump, before a data access (an access only ever starts one,
-// alone or with a second one right behind it in the same icache line: a pair),
+// jumps. It ends after a branch or a jump, before a data access (an access only ever starts one),
 // before any other instruction (div, CSR, mret, ecall, wfi, ebreak, p.elw, a hardware-loop setup, an
 // illegal word, which the core steps one at a time), before an instruction that reads the PC
 // (tag::kReadsPc), after the end of a hardware loop armed when it is summed, and before it would
@@ -30,11 +29,6 @@ struct Superblock {
     kUnknown = 0,  ///< not summed yet
     kLine = 1,     ///< summed: the instruction starts (or continues) a superblock
     kStep = 2,     ///< an instruction the core steps alone (its cost depends on its operands or state)
-    /// Summed, as kLine, and the instruction and the one after it are data accesses in one icache
-    /// line (a pair): the superblock executes both first, the record of each taken right after it.
-    /// A core that stops at accesses (a cluster core) steps the first and stops in front of the
-    /// second.
-    kPair = 3,  // (the states a superblock runs from, kLine and kPair, are the odd ones)
   };
   enum Flags : uint8_t {
     /// The superblock ends with a jalr whose rs1 is written by the instruction before it, inside

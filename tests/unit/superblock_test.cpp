@@ -3,8 +3,7 @@
 // (Core::step, which never uses them), through hazards inside superblocks (the load stall's
 // write-after-write term under both of its rules), mul/mulh, jumps, compressed
 // instructions, icache lines changing inside a superblock, hardware-loop ends, slices of the run's
-// `until`, pairs of accesses (with memory latency, a misaligned second one, a second one that stores
-// into code), runs that stop in front of accesses as the cluster's scheduler runs a core; and a store
+// `until`, runs that stop in front of accesses as the cluster's scheduler runs a core; and a store
 // into a superblock's code drops it.
 #include <gtest/gtest.h>
 
@@ -30,7 +29,6 @@ constexpr uint16_t c_addi(uint32_t rd, int32_t imm) {  // c.addi rd, imm (imm in
 // One program on a harness, set up by `build` (code, registers, data), optionally with an icache.
 struct Program {
   sim::TimingParams timing{};
-  uint32_t latency = 1;  ///< cycles per data access
   bool icache = false;
   std::function<void(CoreHarness&)> build;
 };
@@ -64,7 +62,7 @@ memory::ICacheConfig small_cache() {
 // 3: as the cluster's scheduler runs a core, up to each data access, then through it and on through
 // the accesses that start less than `slice` cycles after it.
 Outcome run_program(const Program& p, int mode, uint64_t slice = 3) {
-  CoreHarness h(p.timing, p.latency);
+  CoreHarness h(p.timing);
   memory::ICache ic("icache", small_cache());
   ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
   if (p.icache) h.core().set_icache(&ic);
@@ -115,22 +113,6 @@ void expect_runs_agree(const Program& p) {
   expect_same(run_program(p, 0), stepped, "run");
   for (uint64_t slice : {1u, 2u, 3u, 5u, 7u}) expect_same(run_program(p, 1, slice), stepped, "slices");
   for (uint64_t limit : {1u, 2u, 4u, 9u}) expect_same(run_program(p, 3, limit), stepped, "stops at accesses");
-}
-
-// expect_runs_agree with each data-access latency in turn.
-void expect_runs_agree_with_latencies(Program p, std::initializer_list<uint32_t> latencies) {
-  for (uint32_t latency : latencies) {
-    p.latency = latency;
-    expect_runs_agree(p);
-  }
-}
-
-// The program run once on `h` (single-cycle memory): the superblock entries it left.
-const sim::Superblock* sums_after_a_run(const Program& p, CoreHarness& h) {
-  p.build(h);
-  h.core().reset(B);
-  h.core().run(200000);
-  return h.cache().sums();
 }
 
 constexpr uint32_t kData = CoreHarness::kData;
@@ -242,106 +224,6 @@ TEST(Superblock, TheLoadStallsWriteAfterWriteTermAgreesWithTheStep) {
   EXPECT_EQ(rtl18.stats.load_use, later.stats.load_use + 16);
   EXPECT_EQ(rtl18.cycle, later.cycle + 16);
   EXPECT_EQ(rtl18.regs[8], later.regs[8]);
-}
-
-// Two data accesses in a row start a superblock that executes both (a pair), each access's
-// latency counted right after it: the same as the step, with single-cycle and slower memory, a
-// load-use stall between the two, a store and a load of one word; a core that stops at accesses
-// steps the first and stops in front of the second.
-TEST(Superblock, PairsOfAccessesAgreeWithTheStep) {
-  Program p;
-  p.build = [](CoreHarness& h) {
-    loop_data(h, 0, kData + 4);  // every word points at the second one
-    h.set(12, kData + 128);      // stores go here
-    h.program({lw(5, 10, 0), lw(6, 5, 0),   // a pair; the second's base is the first's result
-               add(7, 5, 6),
-               sw(7, 12, 0), lw(8, 12, 0),   // a store and a load of the same word
-               add(9, 9, 8),
-               addi(10, 10, 4), addi(12, 12, 4), addi(11, 11, -1),
-               bne(11, 0, -36),
-               kEbreak});
-  };
-  expect_runs_agree_with_latencies(p, {1u, 3u});
-  CoreHarness h;
-  const sim::Superblock* sums = sums_after_a_run(p, h);
-  EXPECT_EQ(sums[0].state, sim::Superblock::kPair);
-  EXPECT_EQ(sums[0].insns, 3u);  // the two loads and the add (the store, an access, ends it)
-  EXPECT_EQ(sums[2].state, sim::Superblock::kLine);  // the second access's own entry
-  EXPECT_EQ(sums[6].state, sim::Superblock::kPair);  // the store and the load, to the loop's end
-  EXPECT_EQ(sums[6].insns, 7u);
-}
-
-// A pair's second access on the memory's slow path (misaligned; a store into the code after it) and
-// a third access in a row (which starts a superblock of its own).
-TEST(Superblock, APairsSecondAccessOnTheSlowPathAgreesWithTheStep) {
-  Program p;
-  p.build = [](CoreHarness& h) {
-    loop_data(h, 5, 3);
-    h.set(7, addi(13, 13, 2));
-    h.set(8, B + 20);  // the addi after the second pair
-    h.program({lw(5, 10, 0), lw(6, 10, 2),   // the second is misaligned (split across two words)
-               lw(14, 10, 4),                // a third access in a row
-               lw(15, 10, 8), sw(7, 8, 0),   // a pair whose second stores over the next instruction
-               addi(13, 13, 1),              // runs as +2 from the first pass on
-               add(9, 5, 6), add(9, 9, 14), add(9, 9, 15),
-               addi(10, 10, 4), addi(11, 11, -1),
-               bne(11, 0, -44),
-               kEbreak});
-  };
-  expect_runs_agree_with_latencies(p, {1u, 2u});
-  EXPECT_EQ(run_program(p, 0).regs[13], 16u * 2u);
-}
-
-// Three accesses in a row entered at the second first: the second and third form a pair, so the
-// first, reached later, stays alone (a superblock holds two accesses at most).
-TEST(Superblock, AnAccessBeforeAPairStaysAlone) {
-  Program p;
-  p.build = [](CoreHarness& h) {
-    loop_data(h, 5, 3);
-    h.program({jal(0, 8),                              // into the loop at its second access
-               lw(5, 10, 0), lw(6, 10, 4), lw(7, 10, 8),
-               add(9, 9, 5), add(9, 9, 6), add(9, 9, 7),
-               addi(10, 10, 4), addi(11, 11, -1),
-               bne(11, 0, -32),                        // to the first access
-               kEbreak});
-  };
-  expect_runs_agree_with_latencies(p, {1u, 3u});
-  CoreHarness h;
-  const sim::Superblock* sums = sums_after_a_run(p, h);
-  EXPECT_EQ(sums[4].state, sim::Superblock::kPair);  // the second and third accesses
-  EXPECT_EQ(sums[2].insns, 1u);                      // the first, stepped
-}
-
-// A pair's second access to unmapped memory: the run ends with the fault, and the core stands as
-// the step leaves it (the first access retired, the fault's PC at the second).
-TEST(Superblock, APairsSecondAccessFaultLeavesTheCoreAsTheStep) {
-  auto faulting = [](bool stepped, uint32_t latency) {
-    CoreHarness h({}, latency);
-    loop_data(h, 5, 3);
-    h.set(12, kData);
-    h.set(13, 3);
-    h.program({lw(5, 10, 0), lw(6, 12, 0),   // the pair; x12 turns unmapped on the third pass
-               addi(13, 13, -1),
-               bne(13, 0, 8),
-               lui(12, 0x30000),             // x12 = 0x30000000
-               jal(0, -20)});
-    h.core().reset(B);
-    EXPECT_THROW(
-        {
-          if (stepped) {
-            for (int n = 0; n < 1000; ++n) h.core().step();
-          } else {
-            h.core().run(200000);
-          }
-        },
-        std::exception);
-    return outcome(h, nullptr);
-  };
-  for (uint32_t latency : {1u, 3u}) {
-    const Outcome run = faulting(false, latency), step = faulting(true, latency);
-    expect_same(run, step, "fault");
-    EXPECT_EQ(run.pc, B + 4);  // the second access
-  }
 }
 
 // A store into code while it runs: the store is the first instruction of the superblock it
