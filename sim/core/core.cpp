@@ -300,21 +300,6 @@ void Core::hwloop_step(uint32_t pc) {
   h.hwloop_armed = h.hwloop[0].count != 0 || h.hwloop[1].count != 0;
 }
 
-// The PC after the instruction at pc, which goes to `next` (its fall-through: `fall`), with hardware
-// loops armed: hwloop_step at a loop's end, its common case inline (the inner loop's body fell
-// through and its count stays above zero: one less, back to the start).
-[[gnu::always_inline]] inline uint32_t Core::hwloop_next(uint32_t pc, uint32_t next, uint32_t fall) {
-  isa::HwLoop& inner = hart_.hwloop[0];
-  if (pc == inner.end && next == fall && inner.count > 1) [[likely]] {
-    --inner.count;
-    return inner.start;
-  }
-  if (pc != inner.end && pc != hart_.hwloop[1].end) return next;  // hwloop_step acts at a loop's end only
-  hart_.npc = next;
-  hwloop_step(pc);
-  return hart_.npc;
-}
-
 // The instruction cache's lookup of a new line: a line this core hit before is looked up again
 // through its shortcut table while it is there (true); else the full lookup is due.
 [[gnu::always_inline]] inline bool Core::icache_hit_again(uint32_t line, uint64_t now) {
@@ -437,8 +422,13 @@ template <bool kTrace>
 [[gnu::always_inline]] inline void Core::retire(const isa::DecodedInsn& d, uint32_t pc, uint32_t next, uint32_t cost) {
   isa::Hart& h = hart_;
   prev_ = &d;
-  if (h.hwloop_armed) [[unlikely]]
-    next = hwloop_next(pc, next, pc + d.len);
+  if (h.hwloop_armed) [[unlikely]] {
+    if (pc == h.hwloop[0].end || pc == h.hwloop[1].end) {  // hwloop_step acts at a loop's end only
+      h.npc = next;
+      hwloop_step(pc);
+      next = h.npc;
+    }
+  }
   stats_.compressed += d.rvc;
   stats_.mac_insns += d.mac;
   ++h.instret;
@@ -603,8 +593,12 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
   h.instret += b.insns;
   icache_line_ = last_pc >> icache_shift_;
   uint32_t next = h.npc;
-  if (h.hwloop_armed) [[unlikely]]
-    next = hwloop_next(last_pc, next, pc + 2u * b.halfwords);
+  if (h.hwloop_armed) [[unlikely]] {
+    if (last_pc == h.hwloop[0].end || last_pc == h.hwloop[1].end) {
+      hwloop_step(last_pc);
+      next = h.npc;
+    }
+  }
   h.pc = next;
   return next;
 }
