@@ -227,6 +227,18 @@ void Mchan::refresh(bool ends) {
   next_at_ = std::min(r, end_at_);
 }
 
+// n bytes of t between the TCDM at offset l1 and its external range at offset ext, in the
+// transfer's direction, the destination told of the store (decoded code there is dropped).
+[[gnu::always_inline]] inline void Mchan::copy(const Transfer& t, uint32_t l1, uint32_t ext, uint32_t n) {
+  if (t.cmd.ext2loc) {
+    std::memcpy(tcdm_.data() + l1, t.ext_host + ext, n);
+    tcdm_.note_store(l1, n);
+  } else {
+    std::memcpy(t.ext_host + ext, tcdm_.data() + l1, n);
+    t.ext_ram->note_store(t.ext_ram_offset + ext, n);
+  }
+}
+
 [[gnu::always_inline]] inline void Mchan::move_beat(Transfer& t, uint32_t beat) {
   ++stats_.beats;
   const uint32_t word = (t.first_word + beat) * 4;  // L1 offset of the beat's word
@@ -239,15 +251,7 @@ void Mchan::refresh(bool ends) {
       if (in_line + 4 > t.line) return move_piecewise(t, word);
       ext_off = (j / t.line) * t.stride + in_line;
     }
-    uint8_t* host = t.ext_host + ext_off;
-    uint8_t* l1 = tcdm_.data() + word;
-    if (t.cmd.ext2loc) {
-      std::memcpy(l1, host, 4);
-      tcdm_.note_store(word, 4);
-    } else {
-      std::memcpy(host, l1, 4);
-      t.ext_ram->note_store(t.ext_ram_offset + ext_off, 4);
-    }
+    copy(t, word, ext_off, 4);
     stats_.bytes_moved += 4;
     return;
   }
@@ -256,21 +260,13 @@ void Mchan::refresh(bool ends) {
 
 // The transfer's first or last word, or a word across external lines: piece by piece.
 void Mchan::move_piecewise(Transfer& t, uint32_t word) {
-  uint8_t* l1 = tcdm_.data();
   const uint32_t loc_off = t.cmd.loc - tcdm_base_;
   const uint32_t lo = std::max(word, loc_off), hi = std::min(word + 4, loc_off + t.cmd.size);
   for (uint32_t p = lo; p < hi;) {
     const uint32_t jp = p - loc_off;  // offset in the transfer
     const uint32_t in_line = jp % t.line;
     const uint32_t n = std::min(hi - p, t.line - in_line);
-    const uint32_t ext_off = (jp / t.line) * t.stride + in_line;
-    if (t.cmd.ext2loc) {
-      std::memcpy(l1 + p, t.ext_host + ext_off, n);
-      tcdm_.note_store(p, n);
-    } else {
-      std::memcpy(t.ext_host + ext_off, l1 + p, n);
-      t.ext_ram->note_store(t.ext_ram_offset + ext_off, n);
-    }
+    copy(t, p, (jp / t.line) * t.stride + in_line, n);
     p += n;
   }
   stats_.bytes_moved += hi > lo ? hi - lo : 0;
@@ -395,14 +391,7 @@ void Mchan::move_all(const Transfer& t) {
   const uint32_t loc_off = t.cmd.loc - tcdm_base_;
   for (uint32_t j = 0; j < t.cmd.size; j += t.line) {
     const uint32_t n = std::min(t.line, t.cmd.size - j);
-    const uint32_t ext_off = (j / t.line) * t.stride;
-    if (t.cmd.ext2loc) {
-      std::memcpy(tcdm_.data() + loc_off + j, t.ext_host + ext_off, n);
-      tcdm_.note_store(loc_off + j, n);
-    } else {
-      std::memcpy(t.ext_host + ext_off, tcdm_.data() + loc_off + j, n);
-      t.ext_ram->note_store(t.ext_ram_offset + ext_off, n);
-    }
+    copy(t, loc_off + j, (j / t.line) * t.stride, n);
   }
   stats_.bytes_moved += t.cmd.size;
 }

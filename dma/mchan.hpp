@@ -226,6 +226,7 @@ class Mchan {
   /// Recomputes rest_ready and next_at_ from the queue (and end_at_ with `ends`).
   void refresh(bool ends = false);
   uint64_t end_cycle(const Transfer& t) const;
+  void copy(const Transfer& t, uint32_t l1, uint32_t ext, uint32_t n);
   void move_beat(Transfer& t, uint32_t beat);
   /// move_beat() of a beat that is not one whole word of the transfer and of one external line.
   void move_piecewise(Transfer& t, uint32_t word);
