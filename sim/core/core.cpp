@@ -603,6 +603,77 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
   return next;
 }
 
+// The superblock that starts at d has just run (superblock_loop) and its final branch went back to d: its next
+// iterations run here, without the core's loop around each, as long as every one of them is the
+// same as the one before: straight-line code without accesses (which a core that stops at accesses
+// must meet in its loop), no hardware loop armed, no hazard word left by the last instruction, the
+// lines it crosses (one at most) held by the shortcut table, and the whole iteration before until_.
+// Each iteration then costs what the step would charge it: the entry's stall after the taken branch
+// (the same every time: the same branch, the same target), the sums, the branch's penalty; its icache
+// lookups go through the shortcut table at the cycles the step looks them up at. The counts are
+// added once, for all the iterations. Returns the PC of the next instruction.
+uint32_t Core::iterate_self_loop(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc) {
+  isa::Hart& h = hart_;
+  constexpr uint8_t kShape = Superblock::kEndMask | Superblock::kEndsWithHazard | Superblock::kCrossesAgain;
+  if (b.state != Superblock::kLine || b.insns == 1 || (b.flags & kShape) != Superblock::kEndsBranch ||
+      h.hwloop_armed || (d.tags & (isa::tag::kLoad | isa::tag::kStore)))
+    return pc;
+  // The lines: the entry's is looked up when it is not the branch's (then the superblock crosses
+  // into the branch's line at `cross`, looked up too); a line outside the table ends the loop here.
+  memory::ICache::Shortcut* entry_line = nullptr;
+  memory::ICache::Shortcut* cross_line = nullptr;
+  if (icache_ != nullptr && b.cross != 0) {
+    const uint32_t line = pc >> icache_shift_, next_line = (pc + 2u * b.cross) >> icache_shift_;
+    entry_line = &(*shortcuts_)[line % memory::ICache::kShortcutLines];
+    cross_line = &(*shortcuts_)[next_line % memory::ICache::kShortcutLines];
+    if (entry_line->line != line || cross_line->line != next_line) return pc;
+  }
+  const hazard::Stall stall = (d.touches & static_cast<uint32_t>(hazard_mask_)) != 0
+                                  ? hazard::stall_after(hazard_mask_, d, timing_)
+                                  : hazard::Stall{};
+  const uint32_t lead = stall.total();  // the entry's cycles before its issue cycle
+  const uint32_t last_pc = pc + 2u * b.last, fall_through = pc + 2u * b.halfwords;
+  const isa::DecodedInsn* const end = &d + b.halfwords;
+  uint64_t n = 0;
+  bool taken = true;
+  while (h.cycle + lead + b.cycles < until_) {
+    if (entry_line != nullptr) {
+      icache_->hit_shortcut(*entry_line, h.cycle);
+      icache_->hit_shortcut(*cross_line, h.cycle + lead + b.cross_cycles);
+    }
+    h.cycle += lead + b.cycles;
+    h.pc = last_pc;
+    h.npc = fall_through;
+    for (const isa::DecodedInsn* p = &d; p != end; p = next_slot(*p)) {
+      p->exec(h, *p);
+      h.x[0] = 0;
+    }
+    ++n;
+    if (!h.taken) {
+      taken = false;
+      break;
+    }
+    h.cycle += timing_.branch_taken_penalty;
+  }
+  const uint64_t taken_n = taken ? n : n - 1;
+  stats_.load_use += n * (b.load_use + stall.load_use);
+  stats_.multicycle += n * (b.multicycle + stall.multicycle);
+  stats_.jump += n * stall.jump;
+  stats_.compressed += n * b.rvc;
+  stats_.mac_insns += n * b.mac;
+  stats_.branches += n;
+  stats_.taken_branches += taken_n;
+  stats_.branch += taken_n * timing_.branch_taken_penalty;
+  h.instret += n * b.insns;
+  if (taken) {
+    h.pc = pc;  // (hazard_mask_ is the taken branch's, as after the first iteration)
+    return pc;
+  }
+  hazard_mask_ = 0;
+  h.pc = fall_through;
+  return fall_through;
+}
+
 // The instruction at slot `off` of the code window, in front of which the loop stands: its
 // superblock (summed on first use), or the step for an instruction that is none's (or the last of
 // one: a superblock of one instruction is the step).
@@ -674,7 +745,9 @@ template <bool kStopAtMemory>
         return;
       }
     }
-    pc = dispatch(d, b, pc);
+    const uint32_t next = dispatch(d, b, pc);
+    // A branch back to the superblock's own entry: a loop of one superblock.
+    pc = next != pc ? next : iterate_self_loop(d, b, pc);
   }
 }
 

@@ -2,9 +2,9 @@
 // state, cycle for cycle and count for count, as the same program stepped one instruction at a time
 // (Core::step, which never uses them), through hazards inside superblocks (the load stall's
 // write-after-write term under both of its rules), mul/mulh, jumps, compressed
-// instructions, icache lines changing inside a superblock, hardware-loop ends, slices of the run's
-// `until`, runs that stop in front of accesses as the cluster's scheduler runs a core; and a store
-// into a superblock's code drops it.
+// instructions, icache lines changing inside a superblock, hardware-loop ends, loops of one
+// superblock, slices of the run's `until`, runs that stop in front of accesses as the cluster's
+// scheduler runs a core; and a store into a superblock's code drops it.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -197,6 +197,55 @@ TEST(Superblock, HardwareLoopEndsAgreeWithTheStep) {
                kEbreak});
   };
   expect_runs_agree(p);
+}
+
+// A loop of one superblock, whose final branch goes back to its own first instruction, iterates in
+// place (Core::iterate_self_loop): the same as the step when it crosses a line (looked up every pass
+// through the shortcut table), stays in one, crosses two (then the core's loop runs it), has a stall
+// inside each pass, is entered at an unaligned 32-bit instruction (a stall after every taken
+// branch), ends by its branch (inside an outer loop) or by `until` (the slices).
+TEST(Superblock, ALoopOfOneSuperblockAgreesWithTheStep) {
+  Program p;
+  p.icache = true;
+  p.build = [](CoreHarness& h) {
+    h.set(11, 9);                // outer passes
+    h.program({addi(12, 0, 7),   // outer: 7 inner passes
+               addi(5, 5, 3),    // inner (B + 4), crossing into the next line at B + 16
+               srli(6, 5, 1), xor_(7, 7, 6), mul(8, 7, 5), add(9, 9, 8),
+               addi(12, 12, -1),
+               bne(12, 0, -24),  // back to the inner's first instruction
+               addi(11, 11, -1),
+               bne(11, 0, -36),  // back to the outer's
+               kEbreak});
+  };
+  expect_runs_agree(p);
+  p.timing.mul_result_latency = 2;  // mul -> add: a stall inside every pass
+  expect_runs_agree(p);
+  p.icache = false;
+  expect_runs_agree(p);
+
+  p.icache = true;
+  p.build = [](CoreHarness& h) {  // in one line: no lookups after the first pass
+    h.at(B).emit(addi(12, 0, 5)).emit(jal(0, 12));
+    h.at(B + 16).emit(addi(5, 5, 1)).emit(add(7, 7, 5)).emit(addi(12, 12, -1)).emit(bne(12, 0, -12)).emit(kEbreak);
+  };
+  expect_runs_agree(p);
+  p.build = [](CoreHarness& h) {  // across two lines: B + 4 to B + 36
+    h.set(12, 4);
+    h.program({addi(0, 0, 0)});
+    h.at(B + 4);
+    for (int i = 0; i < 7; ++i) h.emit(addi(5 + i % 3, 5 + i % 3, i + 1));
+    h.emit(addi(12, 12, -1)).emit(bne(12, 0, -32)).emit(kEbreak);
+  };
+  expect_runs_agree(p);
+  p.build = [](CoreHarness& h) {  // entered at B + 2, an unaligned 32-bit instruction
+    h.at(B).emit16(c_addi(12, 6)).emit(addi(5, 5, 1)).emit(add(7, 7, 5)).emit16(c_addi(12, -1))
+        .emit(bne(12, 0, -10)).emit(kEbreak);
+  };
+  expect_runs_agree(p);
+  const Outcome unaligned = run_program(p, 0);
+  EXPECT_EQ(unaligned.regs[7], 21u);  // 1 + 2 + ... + 6
+  EXPECT_GT(unaligned.stats.jump, 0u);  // the stall in front of the entry after each taken branch
 }
 
 // The load stall's write-after-write term inside a superblock (sim/core/timing.hpp
