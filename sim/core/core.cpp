@@ -603,26 +603,44 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
   return next;
 }
 
-// The superblock that starts at d has just run (superblock_loop) and its final branch went back to d: its next
-// iterations run here, without the core's loop around each, as long as every one of them is the
-// same as the one before: straight-line code without accesses (which a core that stops at accesses
-// must meet in its loop), no hardware loop armed, no hazard word left by the last instruction, the
-// lines it crosses (one at most) held by the shortcut table, and the whole iteration before until_.
-// Each iteration then costs what the step would charge it: the entry's stall after the taken branch
-// (the same every time: the same branch, the same target), the sums, the branch's penalty; its icache
-// lookups go through the shortcut table at the cycles the step looks them up at. The counts are
-// added once, for all the iterations. Returns the PC of the next instruction.
-uint32_t Core::iterate_self_loop(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc) {
+namespace {
+
+// One piece of a loop that Core::iterate_loop runs in place: a superblock, or a data access that is
+// a superblock of one instruction (run as the step runs it), in the order of the loop's body.
+struct LoopPiece {  // (no initializers: the body fills in every field of the pieces it uses)
+  // What a pass needs.
+  const isa::DecodedInsn* d;     ///< its first instruction
+  const isa::DecodedInsn* walk;  ///< the instructions after it, up to `end` (none for a step)
+  const isa::DecodedInsn* end;
+  uint32_t pc, npc, last_pc;     ///< its PC, its fall-through, its last instruction's PC
+  uint32_t fit;                  ///< it starts only if cycle + fit < until_ (the core loop's test)
+  uint32_t lead;                 ///< its cycles before its sums: the entry's stall (and a step's issue)
+  uint32_t cycles;               ///< its sums' cycles (none for a step)
+  uint32_t cross_cycles;
+  memory::ICache::Shortcut* entry_line;  ///< its line, looked up at its start, or none
+  memory::ICache::Shortcut* cross_line;  ///< the line it crosses into, or none
+  uint8_t access;                ///< its first instruction: 0 no access, 1 a load, 2 a store
+  bool step;                     ///< one instruction: an access, run as the step runs it
+  // What settling the counts and the state needs.
+  const Superblock* b;
+  hazard::Stall stall;           ///< its entry's stall after the piece before it (the same every pass)
+  uint64_t mask_after;           ///< the hazard word it leaves
+  uint32_t line_after;           ///< the line of its last instruction
+  const isa::DecodedInsn* last;  ///< its last instruction
+};
+
+constexpr unsigned kMaxLoopPieces = 8;
+
+}  // namespace
+
+// iterate_loop's common case, a loop of one superblock without an access (a CRC's or a bit count's
+// inner loop, a delay loop), with the clock and the two lines it may look up kept in registers; the
+// same rules. The superblock at pc has just run whole, its branch taken back to pc.
+uint32_t Core::iterate_one_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc) {
   isa::Hart& h = hart_;
-  constexpr uint8_t kShape = Superblock::kEndMask | Superblock::kEndsWithHazard | Superblock::kCrossesAgain;
-  if (b.state != Superblock::kLine || b.insns == 1 || (b.flags & kShape) != Superblock::kEndsBranch ||
-      h.hwloop_armed || (d.tags & (isa::tag::kLoad | isa::tag::kStore)))
-    return pc;
-  // The lines: the entry's is looked up when it is not the branch's (then the superblock crosses
-  // into the branch's line at `cross`, looked up too); a line outside the table ends the loop here.
   memory::ICache::Shortcut* entry_line = nullptr;
   memory::ICache::Shortcut* cross_line = nullptr;
-  if (icache_ != nullptr && b.cross != 0) {
+  if (icache_ != nullptr && b.cross != 0) {  // (else it lies in the branch's line: no lookups)
     const uint32_t line = pc >> icache_shift_, next_line = (pc + 2u * b.cross) >> icache_shift_;
     entry_line = &(*shortcuts_)[line % memory::ICache::kShortcutLines];
     cross_line = &(*shortcuts_)[next_line % memory::ICache::kShortcutLines];
@@ -631,7 +649,7 @@ uint32_t Core::iterate_self_loop(const isa::DecodedInsn& d, const Superblock& b,
   const hazard::Stall stall = (d.touches & static_cast<uint32_t>(hazard_mask_)) != 0
                                   ? hazard::stall_after(hazard_mask_, d, timing_)
                                   : hazard::Stall{};
-  const uint32_t lead = stall.total();  // the entry's cycles before its issue cycle
+  const uint32_t lead = stall.total();
   const uint32_t last_pc = pc + 2u * b.last, fall_through = pc + 2u * b.halfwords;
   const isa::DecodedInsn* const end = &d + b.halfwords;
   uint64_t n = 0;
@@ -666,12 +684,202 @@ uint32_t Core::iterate_self_loop(const isa::DecodedInsn& d, const Superblock& b,
   stats_.branch += taken_n * timing_.branch_taken_penalty;
   h.instret += n * b.insns;
   if (taken) {
-    h.pc = pc;  // (hazard_mask_ is the taken branch's, as after the first iteration)
+    h.pc = pc;  // (hazard_mask_ is the taken branch's, as after the first pass)
     return pc;
   }
   hazard_mask_ = 0;
   h.pc = fall_through;
   return fall_through;
+}
+
+// The superblock at lpc has just run whole (superblock_loop) and its final branch went back to
+// `target`, at or before it: if the code from target to that branch is a loop body that every pass
+// runs the same way, the next passes run here, without the core's loop around each piece of the
+// body, until the branch falls through, a pass would reach until_, or an access takes the memory's
+// slow path. The body must be superblocks and data accesses that are superblocks of one instruction
+// in a row (no other branch or jump in it, nothing the core steps for its operands or state); the
+// lines it crosses held by the icache shortcut table (one crossing per superblock at most); no
+// hardware loop armed; no hazard word left by the branch; no data access at all on a core that stops
+// at accesses (may_access false: the scheduler must see each). Each piece then costs what the core's
+// loop would charge it: its entry's stall after the piece before it (the same every pass), its sums,
+// its access's memory latency, the branch's penalty; the lines are looked up through the table at the
+// cycles the step looks them up at; the counts are added once, for all the passes. A pass that cannot
+// go on as the others leaves the core exactly where the core's loop would stand (at a piece's start,
+// or after its issue, finishing the access as run_superblock does). Returns the PC to go on from.
+uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access) {
+  isa::Hart& h = hart_;
+  constexpr uint8_t kShape = Superblock::kEndMask | Superblock::kEndsWithHazard | Superblock::kCrossesAgain;
+  if (lb.state != Superblock::kLine || lb.insns == 1 || (lb.flags & kShape) != Superblock::kEndsBranch ||
+      h.hwloop_armed || lpc - target >= Superblock::kMaxBytes)
+    return target;
+  if (target == lpc && (code_slots_[(lpc - code_base_) >> 1].tags & (isa::tag::kLoad | isa::tag::kStore)) == 0)
+    return iterate_one_superblock(code_slots_[(lpc - code_base_) >> 1], lb, lpc);
+  // The body, piece by piece, with what each pass repeats: the stall and the lookups at each entry.
+  LoopPiece pieces[kMaxLoopPieces];
+  unsigned k = 0;
+  const uint64_t mask_at_entry = hazard_mask_;  // the taken branch's (its redirect)
+  uint64_t mask = mask_at_entry;
+  uint32_t line = icache_line_;  // the branch's line
+  for (uint32_t pc = target;;) {
+    const uint32_t off = pc - code_base_;
+    if (off >= code_size_ || k == kMaxLoopPieces) return target;
+    const Superblock& b = code_sums_[off >> 1];
+    const isa::DecodedInsn& d = code_slots_[off >> 1];
+    if (b.state != Superblock::kLine) return target;
+    LoopPiece& p = pieces[k++];
+    p.d = &d;
+    p.b = &b;
+    p.pc = pc;
+    p.step = b.insns == 1;
+    p.access = 0;
+    p.stall = hazard::Stall{};
+    p.entry_line = nullptr;
+    p.cross_line = nullptr;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) p.access = 1;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kStore)) p.access = 2;
+    if (p.access != 0 && !may_access) return target;
+    if (p.step ? p.access == 0
+               : (b.flags & Superblock::kCrossesAgain) != 0 || (pc != lpc && (b.flags & Superblock::kEndMask) != 0))
+      return target;
+    if (d.touches & static_cast<uint32_t>(mask)) p.stall = hazard::stall_after(mask, d, timing_);
+    if (icache_ != nullptr) {
+      if (const uint32_t entry = pc >> icache_shift_; entry != line) {
+        p.entry_line = &(*shortcuts_)[entry % memory::ICache::kShortcutLines];
+        if (p.entry_line->line != entry) return target;
+      }
+      if (!p.step && b.cross != 0) {
+        const uint32_t crossed = (pc + 2u * b.cross) >> icache_shift_;
+        p.cross_line = &(*shortcuts_)[crossed % memory::ICache::kShortcutLines];
+        if (p.cross_line->line != crossed) return target;
+      }
+    }
+    p.last = p.step ? &d : &d + b.last;
+    p.last_pc = p.step ? pc : pc + 2u * b.last;
+    p.npc = pc + (p.step ? d.len : 2u * b.halfwords);
+    p.walk = p.step ? &d : next_slot(d);
+    p.end = p.step ? &d : &d + b.halfwords;
+    p.lead = p.stall.total() + (p.step ? 1 : 0);
+    p.cycles = p.step ? 0 : b.cycles;
+    p.fit = p.step ? 0 : p.stall.total() + b.cycles;
+    p.cross_cycles = b.cross_cycles;
+    p.line_after = p.last_pc >> icache_shift_;
+    if (p.step)
+      p.mask_after = p.access == 1 ? hazard::after_load(d) : 0;
+    else
+      p.mask_after = (b.flags & Superblock::kEndsWithHazard) ? hazard::left_by(*p.last, timing_) : 0;
+    mask = p.mask_after;
+    line = p.line_after;
+    if (pc == lpc) break;
+    pc += p.step ? d.len : 2u * b.halfwords;
+    if (pc > lpc) return target;
+  }
+
+  // The counts of `passes` whole passes (each one's branch taken) and of the pieces before piece i
+  // of the next one, and the core's state at piece i's start, or after its issue (`entered`).
+  uint64_t passes = 0;
+  unsigned i = 0;
+  bool entered = false, settled = false;
+  auto settle = [&](bool at_issue) {
+    settled = true;
+    for (unsigned j = 0; j < k; ++j) {
+      const LoopPiece& p = pieces[j];
+      const uint64_t t = passes + (j < i ? 1 : 0);
+      const Superblock& b = *p.b;
+      stats_.load_use += t * (p.stall.load_use + (p.step ? 0u : b.load_use));
+      stats_.multicycle += t * (p.stall.multicycle + (p.step ? 0u : b.multicycle));
+      stats_.jump += t * p.stall.jump;
+      stats_.compressed += t * (p.step ? p.d->rvc : b.rvc);
+      stats_.mac_insns += t * (p.step ? p.d->mac : b.mac);
+      h.instret += t * b.insns;
+      if (p.access == 1) stats_.loads += t;
+      if (p.access == 2) stats_.stores += t;
+    }
+    stats_.branches += passes;
+    stats_.taken_branches += passes;
+    stats_.branch += passes * timing_.branch_taken_penalty;
+    const LoopPiece& before = pieces[i == 0 ? k - 1 : i - 1];
+    prev_ = before.last;
+    h.pc = pieces[i].pc;
+    if (at_issue) {
+      const hazard::Stall& st = pieces[i].stall;
+      stats_.load_use += st.load_use;
+      stats_.multicycle += st.multicycle;
+      stats_.jump += st.jump;
+      hazard_mask_ = 0;
+      icache_line_ = pieces[i].pc >> icache_shift_;
+    } else {
+      hazard_mask_ = i == 0 ? mask_at_entry : before.mask_after;
+      icache_line_ = before.line_after;
+    }
+  };
+
+  // The pass loop keeps the clock and until_ in registers (nothing a pass runs changes until_; the
+  // hart's clock is stored before each access, which a device may read, and wherever the loop ends).
+  uint64_t cycle = h.cycle;
+  const uint64_t until = until_;
+  try {
+    for (;; ++passes) {
+      for (i = 0; i < k; ++i) {
+        const LoopPiece& p = pieces[i];
+        if (cycle + p.fit >= until) [[unlikely]] {
+          h.cycle = cycle;
+          settle(false);
+          return p.pc;
+        }
+        if (p.entry_line != nullptr) icache_->hit_shortcut(*p.entry_line, cycle);
+        entered = true;
+        h.pc = p.pc;
+        h.npc = p.npc;
+        h.cycle = cycle;
+        const isa::DecodedInsn& d = *p.d;
+        d.exec(h, d);
+        h.x[0] = 0;
+        uint32_t cost = p.lead;
+        if (p.access != 0) {
+          if (const uint32_t record = view_.access_record(); record != 0) [[unlikely]] {
+            if (record & memory::AddressSpace::kSlowAccess) {  // the rest as run_superblock and the step do it
+              settle(true);
+              finish_access(d, p.pc, p.step ? cost : cost + 1);
+              return h.pc;
+            }
+            view_.take_access_record();
+            count_external(p.access == 1, record);
+            cost += record;
+            if (!p.step && cycle + cost + p.cycles >= until) [[unlikely]] {  // only the access runs
+              settle(true);
+              count_access(d, p.access == 1);
+              return run_part(d, *p.b, p.pc, p.pc + d.len, cost);
+            }
+          }
+        }
+        if (p.cross_line != nullptr) icache_->hit_shortcut(*p.cross_line, cycle + cost + p.cross_cycles);
+        cycle += cost + p.cycles;
+        h.pc = p.last_pc;
+        for (const isa::DecodedInsn *q = p.walk, *const end = p.end; q != end; q = next_slot(*q)) {
+          q->exec(h, *q);
+          h.x[0] = 0;
+        }
+        entered = false;
+      }
+      if (!h.taken) break;
+      cycle += timing_.branch_taken_penalty;
+    }
+  } catch (...) {
+    // A fault on an access: the core stands where the step would have faulted (unless the fault
+    // came after the loop had settled, from the access finished as run_superblock finishes it).
+    if (!settled) settle(entered);  // (h.cycle is the piece's start: stored before its access)
+    throw;
+  }
+  // The branch fell through at the end of a pass: that pass is counted whole, its branch not taken.
+  h.cycle = cycle;
+  ++passes;
+  i = 0;
+  settle(false);
+  --stats_.taken_branches;
+  stats_.branch -= timing_.branch_taken_penalty;
+  hazard_mask_ = 0;
+  h.pc = lpc + 2u * lb.halfwords;
+  return h.pc;
 }
 
 // The instruction at slot `off` of the code window, in front of which the loop stands: its
@@ -746,8 +954,12 @@ template <bool kStopAtMemory>
       }
     }
     const uint32_t next = dispatch(d, b, pc);
-    // A branch back to the superblock's own entry: a loop of one superblock.
-    pc = next != pc ? next : iterate_self_loop(d, b, pc);
+    // A branch back to the superblock's own entry or before it: a loop that may run in place (a
+    // core that stops at accesses tries only the loops of one superblock, which cannot hold one).
+    if constexpr (kStopAtMemory)
+      pc = next != pc ? next : iterate_loop(next, b, pc, false);
+    else
+      pc = next > pc ? next : iterate_loop(next, b, pc, true);
   }
 }
 

@@ -217,7 +217,8 @@ class Core {
   void superblock_loop();
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
-  uint32_t iterate_self_loop(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
+  uint32_t iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access);
+  uint32_t iterate_one_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_part(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc, uint32_t stop_pc, uint32_t cost);
   uint32_t finish_access(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost);
   uint32_t look_up_lines(const Superblock& b, uint32_t pc, uint64_t at);

@@ -29,6 +29,7 @@ constexpr uint16_t c_addi(uint32_t rd, int32_t imm) {  // c.addi rd, imm (imm in
 // One program on a harness, set up by `build` (code, registers, data), optionally with an icache.
 struct Program {
   sim::TimingParams timing{};
+  uint32_t latency = 1;  ///< cycles per data access to the RAM
   bool icache = false;
   std::function<void(CoreHarness&)> build;
 };
@@ -62,7 +63,7 @@ memory::ICacheConfig small_cache() {
 // 3: as the cluster's scheduler runs a core, up to each data access, then through it and on through
 // the accesses that start less than `slice` cycles after it.
 Outcome run_program(const Program& p, int mode, uint64_t slice = 3) {
-  CoreHarness h(p.timing);
+  CoreHarness h(p.timing, p.latency);
   memory::ICache ic("icache", small_cache());
   ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
   if (p.icache) h.core().set_icache(&ic);
@@ -246,6 +247,96 @@ TEST(Superblock, ALoopOfOneSuperblockAgreesWithTheStep) {
   const Outcome unaligned = run_program(p, 0);
   EXPECT_EQ(unaligned.regs[7], 21u);  // 1 + 2 + ... + 6
   EXPECT_GT(unaligned.stats.jump, 0u);  // the stall in front of the entry after each taken branch
+}
+
+// A loop whose body is several pieces (superblocks, and accesses that are superblocks of one
+// instruction) runs in place on a core that does not stop at accesses (Core::iterate_loop): the same
+// as the step with a load-use stall between two pieces, stores, three pieces, a memory latency (the
+// slices then end passes inside an access's superblock), a misaligned access on some passes (the
+// memory's slow path: the loop ends there and the core's loop goes on), and with icache lines.
+TEST(Superblock, ALoopOfSeveralPiecesAgreesWithTheStep) {
+  Program p;
+  p.build = [](CoreHarness& h) {  // the matrix product's inner loop, with a dependent second load
+    for (uint32_t i = 0; i < 16; ++i) h.poke32(kData + 4 * i, kData + 64 + 4 * i);
+    for (uint32_t i = 0; i < 16; ++i) h.poke32(kData + 64 + 4 * i, 3 * i + 1);
+    h.set(10, kData);
+    h.set(11, 16);
+    h.program({lw(5, 10, 0),            // a load alone (an access follows)
+               lw(6, 5, 0),             // a load-use stall in front of it, every pass
+               addi(10, 10, 4), mul(7, 6, 6), add(8, 8, 7),
+               addi(11, 11, -1),
+               bne(11, 0, -24),         // back to the first load
+               kEbreak});
+  };
+  for (bool icache : {false, true}) {
+    p.icache = icache;
+    for (uint32_t latency : {1u, 3u}) {
+      p.latency = latency;
+      expect_runs_agree(p);
+      // Slices long enough for passes in place, ending inside them (in front of a piece, or after
+      // an access whose latency leaves no room for the rest of its superblock).
+      const Outcome stepped = run_program(p, 2);
+      for (uint64_t slice = 11; slice < 60; slice += 2) expect_same(run_program(p, 1, slice), stepped, "long slices");
+    }
+  }
+  p.icache = false;
+  p.latency = 1;
+  p.build = [](CoreHarness& h) {  // three pieces: ALU, a store alone, a store with the branch
+    h.set(10, kData);
+    h.set(11, 12);
+    h.program({addi(5, 5, 7), slli(6, 5, 2), xor_(7, 7, 6),
+               sw(5, 10, 0),            // a store alone (a store follows)
+               sw(7, 10, 4),
+               addi(10, 10, 8), addi(11, 11, -1),
+               bne(11, 0, -28),
+               kEbreak});
+  };
+  expect_runs_agree(p);
+  const Outcome stored = run_program(p, 0);
+  EXPECT_EQ(stored.stats.stores, 24u);
+  p.latency = 2;
+  expect_runs_agree(p);
+  p.latency = 1;
+  p.build = [](CoreHarness& h) {  // every other pass misaligned: the slow path inside the loop
+    loop_data(h, 9, 2);
+    h.program({lw(5, 10, 0),
+               lw(6, 10, 4),
+               add(8, 8, 5), add(9, 9, 6),
+               addi(10, 10, 2), addi(11, 11, -1),
+               bne(11, 0, -24),
+               kEbreak});
+  };
+  expect_runs_agree(p);
+  EXPECT_GT(run_program(p, 0).stats.misaligned, 0u);
+}
+
+// A fault on an access inside a loop run in place leaves the core as the step leaves it: the same
+// PC, clock and counts of the passes before it.
+TEST(Superblock, AFaultInsideALoopRunInPlaceAgreesWithTheStep) {
+  auto build = [](CoreHarness& h) {
+    h.set(10, B + CoreHarness::kSize - 16);  // the fifth pass reads past the RAM
+    h.set(11, 100);
+    h.program({lw(5, 10, 0), lw(6, 10, 0), add(8, 8, 5), addi(10, 10, 4), addi(11, 11, -1), bne(11, 0, -20), kEbreak});
+  };
+  Outcome o[2];
+  for (int mode = 0; mode < 2; ++mode) {
+    CoreHarness h;
+    build(h);
+    h.core().reset(B);
+    bool faulted = false;
+    try {
+      if (mode == 0)
+        h.core().run(200000);
+      else
+        for (int n = 0; n < 1000; ++n) h.core().step();
+    } catch (const std::exception&) {
+      faulted = true;
+    }
+    EXPECT_TRUE(faulted) << "mode " << mode;
+    o[mode] = outcome(h, nullptr);
+  }
+  expect_same(o[0], o[1], "fault");
+  EXPECT_EQ(o[0].pc, B);  // the first load of the fifth pass
 }
 
 // The load stall's write-after-write term inside a superblock (sim/core/timing.hpp
