@@ -603,36 +603,6 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
   return next;
 }
 
-namespace {
-
-// One piece of a loop that Core::iterate_loop runs in place: a superblock, or a data access that is
-// a superblock of one instruction (run as the step runs it), in the order of the loop's body.
-struct LoopPiece {  // (no initializers: the body fills in every field of the pieces it uses)
-  // What a pass needs.
-  const isa::DecodedInsn* d;     ///< its first instruction
-  const isa::DecodedInsn* walk;  ///< the instructions after it, up to `end` (none for a step)
-  const isa::DecodedInsn* end;
-  uint32_t pc, npc, last_pc;     ///< its PC, its fall-through, its last instruction's PC
-  uint32_t fit;                  ///< it starts only if cycle + fit < until_ (the core loop's test)
-  uint32_t lead;                 ///< its cycles before its sums: the entry's stall (and a step's issue)
-  uint32_t cycles;               ///< its sums' cycles (none for a step)
-  uint32_t cross_cycles;
-  memory::ICache::Shortcut* entry_line;  ///< its line, looked up at its start, or none
-  memory::ICache::Shortcut* cross_line;  ///< the line it crosses into, or none
-  uint8_t access;                ///< its first instruction: 0 no access, 1 a load, 2 a store
-  bool step;                     ///< one instruction: an access, run as the step runs it
-  // What settling the counts and the state needs.
-  const Superblock* b;
-  hazard::Stall stall;           ///< its entry's stall after the piece before it (the same every pass)
-  uint64_t mask_after;           ///< the hazard word it leaves
-  uint32_t line_after;           ///< the line of its last instruction
-  const isa::DecodedInsn* last;  ///< its last instruction
-};
-
-constexpr unsigned kMaxLoopPieces = 8;
-
-}  // namespace
-
 // iterate_loop's common case, a loop of one superblock without an access (a CRC's or a bit count's
 // inner loop, a delay loop), with the clock and the two lines it may look up kept in registers; the
 // same rules. The superblock at pc has just run whole, its branch taken back to pc.
@@ -692,6 +662,77 @@ uint32_t Core::iterate_one_superblock(const isa::DecodedInsn& d, const Superbloc
   return fall_through;
 }
 
+// Describes the loop body from `target` to the superblock at lpc into t (see iterate_loop), keyed
+// by the core's state now. False when it cannot run in place; t then remembers that, unless only a
+// line outside the shortcut table stood in the way (that may change by the next pass).
+bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_access) {
+  t.target = target;
+  t.lpc = lpc;
+  t.window = code_sums_;
+  t.invalidations = code_cache_->invalidations();
+  t.mask_at_entry = hazard_mask_;  // the taken branch's (its redirect)
+  t.line_at_entry = icache_line_;  // the branch's line
+  t.may_access = may_access;
+  t.runs_in_place = false;
+  t.k = 0;
+  uint64_t mask = t.mask_at_entry;
+  uint32_t line = t.line_at_entry;
+  for (uint32_t pc = target;;) {
+    const uint32_t off = pc - code_base_;
+    if (off >= code_size_ || t.k == LoopTrace::kMaxPieces) return false;
+    const Superblock& b = code_sums_[off >> 1];
+    const isa::DecodedInsn& d = code_slots_[off >> 1];
+    if (b.state != Superblock::kLine) return false;
+    LoopPiece& p = t.pieces[t.k++];
+    p = LoopPiece{};
+    p.d = &d;
+    p.b = &b;
+    p.pc = pc;
+    p.step = b.insns == 1;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) p.access = 1;
+    if (d.timing_class == static_cast<uint8_t>(TimingClass::kStore)) p.access = 2;
+    if (p.access != 0 && !may_access) return false;
+    if (p.step ? p.access == 0
+               : (b.flags & Superblock::kCrossesAgain) != 0 || (pc != lpc && (b.flags & Superblock::kEndMask) != 0))
+      return false;
+    if (d.touches & static_cast<uint32_t>(mask)) p.stall = hazard::stall_after(mask, d, timing_);
+    if (icache_ != nullptr) {
+      if (const uint32_t entry = pc >> icache_shift_; entry != line) {
+        p.entry_line = &(*shortcuts_)[entry % memory::ICache::kShortcutLines];
+        p.entry_line_no = entry;
+        if (p.entry_line->line != entry) return t.lpc = 0, false;  // (not remembered)
+      }
+      if (!p.step && b.cross != 0) {
+        const uint32_t crossed = (pc + 2u * b.cross) >> icache_shift_;
+        p.cross_line = &(*shortcuts_)[crossed % memory::ICache::kShortcutLines];
+        p.cross_line_no = crossed;
+        if (p.cross_line->line != crossed) return t.lpc = 0, false;
+      }
+    }
+    p.last = p.step ? &d : &d + b.last;
+    p.last_pc = p.step ? pc : pc + 2u * b.last;
+    p.npc = pc + (p.step ? d.len : 2u * b.halfwords);
+    p.walk = p.step ? &d : next_slot(d);
+    p.end = p.step ? &d : &d + b.halfwords;
+    p.lead = p.stall.total() + (p.step ? 1 : 0);
+    p.cycles = p.step ? 0 : b.cycles;
+    p.fit = p.step ? 0 : p.stall.total() + b.cycles;
+    p.cross_cycles = b.cross_cycles;
+    p.line_after = p.last_pc >> icache_shift_;
+    if (p.step)
+      p.mask_after = p.access == 1 ? hazard::after_load(d) : 0;
+    else
+      p.mask_after = (b.flags & Superblock::kEndsWithHazard) ? hazard::left_by(*p.last, timing_) : 0;
+    mask = p.mask_after;
+    line = p.line_after;
+    if (pc == lpc) break;
+    pc += p.step ? d.len : 2u * b.halfwords;
+    if (pc > lpc) return false;
+  }
+  t.runs_in_place = true;
+  return true;
+}
+
 // The superblock at lpc has just run whole (superblock_loop) and its final branch went back to
 // `target`, at or before it: if the code from target to that branch is a loop body that every pass
 // runs the same way, the next passes run here, without the core's loop around each piece of the
@@ -714,65 +755,22 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
     return target;
   if (target == lpc && (code_slots_[(lpc - code_base_) >> 1].tags & (isa::tag::kLoad | isa::tag::kStore)) == 0)
     return iterate_one_superblock(code_slots_[(lpc - code_base_) >> 1], lb, lpc);
-  // The body, piece by piece, with what each pass repeats: the stall and the lookups at each entry.
-  LoopPiece pieces[kMaxLoopPieces];
-  unsigned k = 0;
-  const uint64_t mask_at_entry = hazard_mask_;  // the taken branch's (its redirect)
-  uint64_t mask = mask_at_entry;
-  uint32_t line = icache_line_;  // the branch's line
-  for (uint32_t pc = target;;) {
-    const uint32_t off = pc - code_base_;
-    if (off >= code_size_ || k == kMaxLoopPieces) return target;
-    const Superblock& b = code_sums_[off >> 1];
-    const isa::DecodedInsn& d = code_slots_[off >> 1];
-    if (b.state != Superblock::kLine) return target;
-    LoopPiece& p = pieces[k++];
-    p.d = &d;
-    p.b = &b;
-    p.pc = pc;
-    p.step = b.insns == 1;
-    p.access = 0;
-    p.stall = hazard::Stall{};
-    p.entry_line = nullptr;
-    p.cross_line = nullptr;
-    if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) p.access = 1;
-    if (d.timing_class == static_cast<uint8_t>(TimingClass::kStore)) p.access = 2;
-    if (p.access != 0 && !may_access) return target;
-    if (p.step ? p.access == 0
-               : (b.flags & Superblock::kCrossesAgain) != 0 || (pc != lpc && (b.flags & Superblock::kEndMask) != 0))
-      return target;
-    if (d.touches & static_cast<uint32_t>(mask)) p.stall = hazard::stall_after(mask, d, timing_);
-    if (icache_ != nullptr) {
-      if (const uint32_t entry = pc >> icache_shift_; entry != line) {
-        p.entry_line = &(*shortcuts_)[entry % memory::ICache::kShortcutLines];
-        if (p.entry_line->line != entry) return target;
-      }
-      if (!p.step && b.cross != 0) {
-        const uint32_t crossed = (pc + 2u * b.cross) >> icache_shift_;
-        p.cross_line = &(*shortcuts_)[crossed % memory::ICache::kShortcutLines];
-        if (p.cross_line->line != crossed) return target;
-      }
-    }
-    p.last = p.step ? &d : &d + b.last;
-    p.last_pc = p.step ? pc : pc + 2u * b.last;
-    p.npc = pc + (p.step ? d.len : 2u * b.halfwords);
-    p.walk = p.step ? &d : next_slot(d);
-    p.end = p.step ? &d : &d + b.halfwords;
-    p.lead = p.stall.total() + (p.step ? 1 : 0);
-    p.cycles = p.step ? 0 : b.cycles;
-    p.fit = p.step ? 0 : p.stall.total() + b.cycles;
-    p.cross_cycles = b.cross_cycles;
-    p.line_after = p.last_pc >> icache_shift_;
-    if (p.step)
-      p.mask_after = p.access == 1 ? hazard::after_load(d) : 0;
-    else
-      p.mask_after = (b.flags & Superblock::kEndsWithHazard) ? hazard::left_by(*p.last, timing_) : 0;
-    mask = p.mask_after;
-    line = p.line_after;
-    if (pc == lpc) break;
-    pc += p.step ? d.len : 2u * b.halfwords;
-    if (pc > lpc) return target;
+  // The body as described the last time (kept per core: four loops), or described now.
+  static_assert(std::tuple_size_v<decltype(loop_traces_)> == 4);
+  LoopTrace& t = loop_traces_[((lpc >> 1) * 0x9E3779B1u) >> 30];  // (Fibonacci hashing: the top two bits)
+  bool known = t.lpc == lpc && t.target == target && t.window == code_sums_ &&
+               t.invalidations == code_cache_->invalidations() && t.mask_at_entry == hazard_mask_ &&
+               t.line_at_entry == icache_line_ && t.may_access == may_access;
+  if (known && !t.runs_in_place) return target;
+  for (unsigned j = 0; known && j < t.k; ++j) {  // its lines still in the shortcut table
+    const LoopPiece& p = t.pieces[j];
+    known = (p.entry_line == nullptr || p.entry_line->line == p.entry_line_no) &&
+            (p.cross_line == nullptr || p.cross_line->line == p.cross_line_no);
   }
+  if (!known && !describe_loop(t, target, lpc, may_access)) return target;
+  LoopPiece* const pieces = t.pieces;
+  const unsigned k = t.k;
+  const uint64_t mask_at_entry = t.mask_at_entry;
 
   // The counts of `passes` whole passes (each one's branch taken) and of the pieces before piece i
   // of the next one, and the core's state at piece i's start, or after its issue (`entered`).

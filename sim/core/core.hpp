@@ -21,6 +21,7 @@
 #include "memory/icache.hpp"
 #include "sim/core/decode_cache.hpp"
 #include "sim/core/hazard.hpp"
+#include "sim/core/loop_trace.hpp"
 #include "sim/core/superblock.hpp"
 #include "sim/core/timing.hpp"
 
@@ -219,6 +220,7 @@ class Core {
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access);
   uint32_t iterate_one_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
+  bool describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_access);
   uint32_t run_part(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc, uint32_t stop_pc, uint32_t cost);
   uint32_t finish_access(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost);
   uint32_t look_up_lines(const Superblock& b, uint32_t pc, uint64_t at);
@@ -290,6 +292,7 @@ class Core {
   uint32_t code_size_ = 0;
   isa::DecodedInsn* code_slots_ = nullptr;
   DecodeCache* code_cache_ = nullptr;
+  std::array<LoopTrace, 4> loop_traces_{};  ///< loop bodies run in place (iterate_loop), by the branch's PC
   uint32_t code_ram_offset_ = 0;
   Superblock* code_sums_ = nullptr;  ///< the superblock entries beside code_slots_
   bool sums_ok_ = false;             ///< this core runs superblocks in the current window

@@ -310,6 +310,53 @@ TEST(Superblock, ALoopOfSeveralPiecesAgreesWithTheStep) {
   EXPECT_GT(run_program(p, 0).stats.misaligned, 0u);
 }
 
+// A loop run in place is described once and kept (sim/core/loop_trace.hpp): entered again after a
+// store into its code it runs the new code with its new timing (a mulh of 4 cycles where an addi
+// was), and after code 1 KB further on took its line's entry in the core's icache shortcut table.
+TEST(Superblock, ALoopKeptForItsNextEntryFollowsItsCodeAndLines) {
+  Program p;
+  p.timing.mulh_cycles = 4;
+  p.build = [](CoreHarness& h) {
+    loop_data(h, 3, 1);
+    h.set(9, 1);
+    h.set(12, 3);                     // outer passes
+    h.set(13, mulh(9, 9, 9));
+    h.set(14, B + 16);
+    h.program({addi(11, 0, 5),        // outer
+               lw(5, 10, 0),          // inner (B + 4): a load alone,
+               lw(6, 10, 4),          // then a superblock to the branch
+               add(8, 8, 5),
+               addi(9, 9, 1),         // (B + 16) replaced by "mulh x9, x9, x9" after the first inner loop
+               addi(11, 11, -1),
+               bne(11, 0, -20),       // to the inner's first load
+               sw(13, 14, 0),
+               addi(12, 12, -1),
+               bne(12, 0, -36),       // to the outer's first instruction
+               kEbreak});
+  };
+  expect_runs_agree(p);
+  const Outcome patched = run_program(p, 0);
+  EXPECT_EQ(patched.regs[9], 0u);  // 6, then mulh: (6 * 6) >> 32 = 0
+  EXPECT_EQ(patched.stats.multicycle, 2u * 5u * 3u);  // ten mulh, 3 cycles each beyond the issue
+
+  p.icache = true;
+  p.build = [](CoreHarness& h) {
+    loop_data(h, 3, 1);
+    h.set(12, 4);
+    h.program({addi(11, 0, 6),        // outer
+               lw(5, 10, 0),          // inner (B + 4), in the lines of B and B + 16
+               lw(6, 10, 4), add(8, 8, 5), add(9, 9, 6),
+               addi(11, 11, -1),
+               bne(11, 0, -20),
+               jal(1, 1024 - 28),     // to B + 1024: the same shortcut-table entry as B's line
+               addi(12, 12, -1),
+               bne(12, 0, -36),
+               kEbreak});
+    h.at(B + 1024).emit(addi(15, 15, 1)).emit(jalr(0, 1, 0));
+  };
+  expect_runs_agree(p);
+}
+
 // A fault on an access inside a loop run in place leaves the core as the step leaves it: the same
 // PC, clock and counts of the passes before it.
 TEST(Superblock, AFaultInsideALoopRunInPlaceAgreesWithTheStep) {
