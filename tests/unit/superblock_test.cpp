@@ -201,7 +201,7 @@ TEST(Superblock, HardwareLoopEndsAgreeWithTheStep) {
 }
 
 // A loop of one superblock, whose final branch goes back to its own first instruction, iterates in
-// place (Core::iterate_self_loop): the same as the step when it crosses a line (looked up every pass
+// place (Core::iterate_one_superblock): the same as the step when it crosses a line (looked up every pass
 // through the shortcut table), stays in one, crosses two (then the core's loop runs it), has a stall
 // inside each pass, is entered at an unaligned 32-bit instruction (a stall after every taken
 // branch), ends by its branch (inside an outer loop) or by `until` (the slices).
