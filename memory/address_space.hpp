@@ -149,6 +149,10 @@ class AddressSpace {
     return true;
   }
 
+  /// Whether an access of up to 4 bytes at addr lies in the RAM window the inline paths serve (so
+  /// that it reaches no device, whatever its size and alignment).
+  bool in_fast_ram(uint32_t addr) const { return addr - mru_.base < mru_.limit<uint32_t>(); }
+
   /// Debugger/loader access: no latency, no device side effects beyond the device's own read/write.
   uint32_t debug_read(uint32_t addr, unsigned size);
   void debug_write(uint32_t addr, uint32_t value, unsigned size);

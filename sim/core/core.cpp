@@ -630,9 +630,12 @@ uint32_t Core::iterate_one_superblock(const isa::DecodedInsn& d, const Superbloc
       icache_->hit_shortcut(*cross_line, h.cycle + lead + b.cross_cycles);
     }
     h.cycle += lead + b.cycles;
-    h.pc = last_pc;
+    h.pc = pc;  // (its first instruction may read the PC: an auipc starts a superblock)
     h.npc = fall_through;
-    for (const isa::DecodedInsn* p = &d; p != end; p = next_slot(*p)) {
+    d.exec(h, d);
+    h.x[0] = 0;
+    h.pc = last_pc;
+    for (const isa::DecodedInsn* p = next_slot(d); p != end; p = next_slot(*p)) {
       p->exec(h, *p);
       h.x[0] = 0;
     }
@@ -682,6 +685,10 @@ bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_a
     if (off >= code_size_ || t.k == LoopTrace::kMaxPieces) return false;
     const Superblock& b = code_sums_[off >> 1];
     const isa::DecodedInsn& d = code_slots_[off >> 1];
+    if (b.state == Superblock::kUnknown) {  // not run yet (a loop entered at its condition): not remembered
+      t.window = nullptr;
+      return false;
+    }
     if (b.state != Superblock::kLine) return false;
     LoopPiece& p = t.pieces[t.k++];
     p = LoopPiece{};
@@ -700,13 +707,19 @@ bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_a
       if (const uint32_t entry = pc >> icache_shift_; entry != line) {
         p.entry_line = &(*shortcuts_)[entry % memory::ICache::kShortcutLines];
         p.entry_line_no = entry;
-        if (p.entry_line->line != entry) return t.lpc = 0, false;  // (not remembered)
+        if (p.entry_line->line != entry) {  // (not remembered: the next pass may file it)
+          t.window = nullptr;
+          return false;
+        }
       }
       if (!p.step && b.cross != 0) {
         const uint32_t crossed = (pc + 2u * b.cross) >> icache_shift_;
         p.cross_line = &(*shortcuts_)[crossed % memory::ICache::kShortcutLines];
         p.cross_line_no = crossed;
-        if (p.cross_line->line != crossed) return t.lpc = 0, false;
+        if (p.cross_line->line != crossed) {
+          t.window = nullptr;
+          return false;
+        }
       }
     }
     p.last = p.step ? &d : &d + b.last;
@@ -750,8 +763,10 @@ bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_a
 uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access) {
   isa::Hart& h = hart_;
   constexpr uint8_t kShape = Superblock::kEndMask | Superblock::kEndsWithHazard | Superblock::kCrossesAgain;
-  if (lb.state != Superblock::kLine || lb.insns == 1 || (lb.flags & kShape) != Superblock::kEndsBranch ||
-      h.hwloop_armed || lpc - target >= Superblock::kMaxBytes)
+  // (At or after until_ nothing runs: that includes an access that a device blocked or retried,
+  // after which dispatch returns its own PC with until_ 0.)
+  if (h.cycle >= until_ || lb.state != Superblock::kLine || lb.insns == 1 ||
+      (lb.flags & kShape) != Superblock::kEndsBranch || h.hwloop_armed || lpc - target >= Superblock::kMaxBytes)
     return target;
   if (target == lpc && (code_slots_[(lpc - code_base_) >> 1].tags & (isa::tag::kLoad | isa::tag::kStore)) == 0)
     return iterate_one_superblock(code_slots_[(lpc - code_base_) >> 1], lb, lpc);
@@ -781,16 +796,16 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
     settled = true;
     for (unsigned j = 0; j < k; ++j) {
       const LoopPiece& p = pieces[j];
-      const uint64_t t = passes + (j < i ? 1 : 0);
+      const uint64_t times = passes + (j < i ? 1 : 0);
       const Superblock& b = *p.b;
-      stats_.load_use += t * (p.stall.load_use + (p.step ? 0u : b.load_use));
-      stats_.multicycle += t * (p.stall.multicycle + (p.step ? 0u : b.multicycle));
-      stats_.jump += t * p.stall.jump;
-      stats_.compressed += t * (p.step ? p.d->rvc : b.rvc);
-      stats_.mac_insns += t * (p.step ? p.d->mac : b.mac);
-      h.instret += t * b.insns;
-      if (p.access == 1) stats_.loads += t;
-      if (p.access == 2) stats_.stores += t;
+      stats_.load_use += times * (p.stall.load_use + (p.step ? 0u : b.load_use));
+      stats_.multicycle += times * (p.stall.multicycle + (p.step ? 0u : b.multicycle));
+      stats_.jump += times * p.stall.jump;
+      stats_.compressed += times * (p.step ? p.d->rvc : b.rvc);
+      stats_.mac_insns += times * (p.step ? p.d->mac : b.mac);
+      h.instret += times * b.insns;
+      if (p.access == 1) stats_.loads += times;
+      if (p.access == 2) stats_.stores += times;
     }
     stats_.branches += passes;
     stats_.taken_branches += passes;
@@ -811,8 +826,9 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
     }
   };
 
-  // The pass loop keeps the clock and until_ in registers (nothing a pass runs changes until_; the
-  // hart's clock is stored before each access, which a device may read, and wherever the loop ends).
+  // The pass loop keeps the clock and until_ in registers: nothing a pass runs changes until_ (its
+  // accesses reach no device: one that would leaves the loop first); the hart's clock is stored
+  // before each piece's first instruction and wherever the loop ends.
   uint64_t cycle = h.cycle;
   const uint64_t until = until_;
   try {
@@ -820,6 +836,13 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
       for (i = 0; i < k; ++i) {
         const LoopPiece& p = pieces[i];
         if (cycle + p.fit >= until) [[unlikely]] {
+          h.cycle = cycle;
+          settle(false);
+          return p.pc;
+        }
+        // An access outside the RAM window the inline paths serve may reach a device, which may read
+        // the core's counts: the core's loop runs it, with the counts settled.
+        if (p.access != 0 && !view_.in_fast_ram(isa::effective_address(h, *p.d))) [[unlikely]] {
           h.cycle = cycle;
           settle(false);
           return p.pc;

@@ -46,7 +46,7 @@ struct LoopTrace {
   static constexpr unsigned kMaxPieces = 8;
   // The key: the loop, the code it was described from, the state it is entered in.
   uint32_t target = 0, lpc = 0;           ///< the branch's target; the entry of the branch's superblock
-  const Superblock* window = nullptr;     ///< the code window's entries
+  const Superblock* window = nullptr;     ///< the code window's entries (nullptr: nothing remembered)
   uint64_t invalidations = 0;             ///< the decode cache's count of stores into code then
   uint64_t mask_at_entry = 0;             ///< the hazard word after the taken branch
   uint32_t line_at_entry = 0;             ///< the branch's line

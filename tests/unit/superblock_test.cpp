@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <vector>
 
+#include "memory/device.hpp"
 #include "memory/icache.hpp"
 #include "tests/unit/core_harness.hpp"
 
@@ -355,6 +357,230 @@ TEST(Superblock, ALoopKeptForItsNextEntryFollowsItsCodeAndLines) {
     h.at(B + 1024).emit(addi(15, 15, 1)).emit(jalr(0, 1, 0));
   };
   expect_runs_agree(p);
+}
+
+// The state after every slice of `until` (run() up to t, t + slice, ...) against the step's at the
+// same instruction boundaries (stepped while its clock is before t): a loop run in place must stop
+// where the core's loop stops, not only end in the same state.
+void expect_trajectory_agrees(const Program& p, uint64_t max_slice = 64) {
+  struct State {
+    uint64_t cycle, instret, load_use, multicycle, jump, branch, memory, lookups;
+    uint32_t pc;
+    bool operator==(const State&) const = default;
+  };
+  auto state = [](CoreHarness& h, const memory::ICache& ic) {
+    const sim::CoreStats st = h.stats();
+    return State{h.core().cycle(), h.hart().instret, st.load_use, st.multicycle, st.jump, st.branch,
+                 st.memory, ic.stats().lookups, h.hart().pc};
+  };
+  for (uint64_t slice = 1; slice < max_slice; ++slice) {
+    std::vector<State> trajectory[2];
+    for (int mode = 0; mode < 2; ++mode) {
+      CoreHarness h(p.timing, p.latency);
+      memory::ICache ic("icache", small_cache());
+      ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
+      if (p.icache) h.core().set_icache(&ic);
+      p.build(h);
+      h.core().reset(B);
+      for (uint64_t t = slice; h.core().state() == sim::CoreState::kRunning && t < 100000; t += slice) {
+        if (mode == 0) {
+          h.core().run(t);
+        } else {
+          while (h.core().state() == sim::CoreState::kRunning && h.core().cycle() < t) h.core().step();
+        }
+        trajectory[mode].push_back(state(h, ic));
+      }
+    }
+    ASSERT_EQ(trajectory[0].size(), trajectory[1].size()) << "slice " << slice;
+    for (size_t n = 0; n < trajectory[0].size(); ++n)
+      ASSERT_TRUE(trajectory[0][n] == trajectory[1][n]) << "slice " << slice << ", stop " << n;
+  }
+}
+
+// Loops run in place, slice by slice against the step: one superblock (with a stall inside, with
+// icache lines), several pieces (latencies 1, 3 and 7, with icache lines), an unaligned entry with
+// compressed instructions and two pieces.
+TEST(Superblock, LoopsRunInPlaceStopWhereTheStepStops) {
+  Program one;
+  one.icache = true;
+  one.build = [](CoreHarness& h) {
+    h.set(11, 9);
+    h.program({addi(12, 0, 7), addi(5, 5, 3), srli(6, 5, 1), xor_(7, 7, 6), mul(8, 7, 5), add(9, 9, 8),
+               addi(12, 12, -1), bne(12, 0, -24), addi(11, 11, -1), bne(11, 0, -36), kEbreak});
+  };
+  expect_trajectory_agrees(one);
+  one.timing.mul_result_latency = 2;
+  expect_trajectory_agrees(one);
+  Program pieces;
+  pieces.build = [](CoreHarness& h) {
+    for (uint32_t i = 0; i < 16; ++i) h.poke32(kData + 4 * i, kData + 64 + 4 * i);
+    for (uint32_t i = 0; i < 16; ++i) h.poke32(kData + 64 + 4 * i, 3 * i + 1);
+    h.set(10, kData);
+    h.set(11, 16);
+    h.program({lw(5, 10, 0), lw(6, 5, 0), addi(10, 10, 4), mul(7, 6, 6), add(8, 8, 7), addi(11, 11, -1),
+               bne(11, 0, -24), kEbreak});
+  };
+  for (bool icache : {false, true})
+    for (uint32_t latency : {1u, 3u, 7u}) {
+      pieces.icache = icache;
+      pieces.latency = latency;
+      expect_trajectory_agrees(pieces);
+    }
+  Program unaligned;
+  unaligned.build = [](CoreHarness& h) {
+    loop_data(h, 5, 1);
+    h.at(B).emit16(c_addi(12, 6)).emit(lw(5, 10, 0)).emit(lw(6, 10, 4)).emit(add(8, 8, 5)).emit(addi(10, 10, 4))
+        .emit16(c_addi(12, -1)).emit(bne(12, 0, -18)).emit(addi(9, 9, 1)).emit(kEbreak);
+  };
+  expect_trajectory_agrees(unaligned);
+  EXPECT_GT(run_program(unaligned, 0).stats.jump, 0u);
+}
+
+// An auipc at the head of a loop of one superblock reads its own PC every pass.
+TEST(Superblock, ALoopHeadedByAPcReadingInstructionAgreesWithTheStep) {
+  Program p;
+  p.build = [](CoreHarness& h) {
+    h.set(11, 5);
+    h.program({auipc(5, 0), add(6, 6, 5), addi(11, 11, -1), bne(11, 0, -12), kEbreak});
+  };
+  expect_runs_agree(p);
+  EXPECT_EQ(run_program(p, 0).regs[6], 5u * B);
+}
+
+// Loops whose accesses reach a device: the device sees the core's counts as the step leaves them
+// (a region marker of the profiler reads them), and an access it retries at the head of a
+// superblock that ends with the loop's branch is replayed as the step replays it.
+struct CountingDevice : memory::Device {
+  sim::Core* core = nullptr;
+  int retries = 0;  ///< reads to retry after the first three
+  int reads = 0;
+  std::vector<uint64_t> seen;  ///< instret and cycles at each write
+  const char* name() const override { return "counting"; }
+  uint32_t read(uint32_t, unsigned, const memory::Initiator&) override {
+    ++reads;
+    if (reads > 3 && reads <= 3 + retries) core->retry();
+    return reads > 3 + retries ? 1 : 0;
+  }
+  void write(uint32_t, uint32_t, unsigned, const memory::Initiator&) override {
+    seen.push_back(core->hart().instret);
+    seen.push_back(core->stats().cycles());
+  }
+};
+
+struct DeviceRun {
+  Outcome end;
+  std::vector<uint64_t> seen;
+};
+
+DeviceRun run_with_device(bool step, int retries, const std::vector<uint32_t>& code) {
+  CoreHarness h;
+  memory::ICache ic("icache", small_cache());
+  ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
+  h.core().set_icache(&ic);
+  CountingDevice dev;
+  dev.core = &h.core();
+  dev.retries = retries;
+  h.view().map_device(0x1A000000, 0x100, dev, 1, "counting");
+  h.set(10, 0x1A000000);
+  h.set(11, 6);
+  h.set(13, kData);
+  h.at(B);
+  for (uint32_t word : code) h.emit(word);
+  h.core().reset(B);
+  for (int n = 0; h.core().state() == sim::CoreState::kRunning && n < 1000; ++n) {
+    if (step)
+      h.core().step();
+    else
+      h.core().run(200000);
+  }
+  EXPECT_EQ(h.core().state(), sim::CoreState::kHalted);
+  return {outcome(h, &ic), dev.seen};
+}
+
+TEST(Superblock, ALoopReachingADeviceAgreesWithTheStep) {
+  const std::vector<uint32_t> marker = {addi(5, 5, 1), addi(6, 6, 1),
+                                        sw(5, 10, 0),  // a device store alone (a store follows)
+                                        sw(5, 13, 0),  // a store to RAM starts the branch's superblock
+                                        addi(11, 11, -1), bne(11, 0, -20), kEbreak};
+  const DeviceRun run = run_with_device(false, 0, marker), stepped = run_with_device(true, 0, marker);
+  EXPECT_EQ(run.seen, stepped.seen);
+  expect_same(run.end, stepped.end, "marker");
+  const std::vector<uint32_t> polled = {addi(12, 0, 0), addi(0, 0, 0),
+                                        lw(5, 10, 0),  // B + 8: the superblock starts with the access
+                                        addi(6, 6, 1),
+                                        addi(7, 7, 1),  // B + 16: a new line
+                                        beq(5, 0, -12), kEbreak};
+  for (int retries : {0, 3}) expect_same(run_with_device(false, retries, polled).end, run_with_device(true, retries, polled).end, "polled");
+}
+
+// A loop entered at its condition (a jump to it first, as -Os compiles a while loop) and the
+// memory's slow path and a fault on the first access of a superblock piece, with a stall in front.
+TEST(Superblock, LoopsEnteredAtTheirConditionAndSlowSuperblockPiecesAgreeWithTheStep) {
+  Program p;
+  p.build = [](CoreHarness& h) {
+    loop_data(h, 0, 1);
+    h.poke32(kData + 4 * 12, 0);  // the 13th word ends it
+    h.program({lw(7, 10, 0),
+               jal(0, 20),                    // to the condition
+               lw(6, 10, 0), add(9, 9, 6), addi(8, 8, 1), addi(10, 10, 4),  // body (B + 8)
+               lw(5, 10, 0), bne(5, 0, -20),  // the condition: a load starts the branch's superblock
+               kEbreak});
+  };
+  expect_runs_agree(p);
+  expect_trajectory_agrees(p, 24);
+  p.build = [](CoreHarness& h) {  // the second load (a superblock's first, after a load-use stall)
+    for (uint32_t i = 0; i < 16; ++i) {  // misaligned every other pass
+      h.poke32(kData + 4 * i, kData + 128 + 2 * i);
+      h.poke32(kData + 128 + 4 * i, 7 * i + 1);
+    }
+    h.set(12, kData);
+    h.set(11, 16);
+    h.program({lw(5, 12, 0), lw(6, 5, 0), add(8, 8, 5), add(9, 9, 6), addi(12, 12, 4), addi(11, 11, -1),
+               bne(11, 0, -24), kEbreak});
+  };
+  for (uint32_t latency : {1u, 3u}) {
+    p.latency = latency;
+    expect_runs_agree(p);
+  }
+  EXPECT_GT(run_program(p, 0).stats.misaligned, 0u);
+  // The same loop starting at B + 12, so that its superblock piece starts a line (looked up at its
+  // entry, where the slow path then leaves the core), with the icache.
+  p.icache = true;
+  p.latency = 1;
+  const auto misaligned = p.build;
+  p.build = [misaligned](CoreHarness& h) {
+    misaligned(h);
+    h.program({addi(0, 0, 0), addi(0, 0, 0), addi(0, 0, 0), lw(5, 12, 0), lw(6, 5, 0), add(8, 8, 5),
+               add(9, 9, 6), addi(12, 12, 4), addi(11, 11, -1), bne(11, 0, -24), kEbreak});
+  };
+  expect_runs_agree(p);
+  expect_trajectory_agrees(p, 24);
+  Outcome o[2];
+  for (int mode = 0; mode < 2; ++mode) {  // a fault on the superblock piece's load, after a load-use stall
+    CoreHarness h;
+    memory::ICache ic("icache", small_cache());
+    ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
+    h.core().set_icache(&ic);
+    for (uint32_t i = 0; i < 8; ++i) h.poke32(kData + 4 * i, i < 5 ? kData + 64 : B + CoreHarness::kSize + 64);
+    h.set(12, kData);
+    h.set(11, 8);
+    h.program({addi(0, 0, 0), addi(0, 0, 0), addi(0, 0, 0), lw(5, 12, 0), lw(6, 5, 0), add(8, 8, 6),
+               addi(12, 12, 4), addi(11, 11, -1), bne(11, 0, -20), kEbreak});
+    h.core().reset(B);
+    bool faulted = false;
+    try {
+      if (mode == 0)
+        h.core().run(200000);
+      else
+        for (int n = 0; n < 1000; ++n) h.core().step();
+    } catch (const std::exception&) {
+      faulted = true;
+    }
+    EXPECT_TRUE(faulted);
+    o[mode] = outcome(h, &ic);
+  }
+  expect_same(o[0], o[1], "fault on a superblock piece");
+  EXPECT_EQ(o[0].pc, B + 16);  // the sixth pass's second load
 }
 
 // A fault on an access inside a loop run in place leaves the core as the step leaves it: the same
