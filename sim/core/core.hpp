@@ -103,6 +103,7 @@ class Core {
     stop_pc_ = 1;
     icache_shift_ = c != nullptr ? c->line_shift() : 31;
     shortcuts_ = c != nullptr ? &c->attach_fetcher() : nullptr;
+    for (LoopTrace& t : loop_traces_) t.window = nullptr;  // (they point into the old table)
   }
 
   /// Runs until cycle() >= until or the core stops running. Returns the cycle reached.
