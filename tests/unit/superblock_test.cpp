@@ -61,16 +61,25 @@ memory::ICacheConfig small_cache() {
   return c;
 }
 
+// A harness with p's timing, memory latency and (if p.icache) instruction cache, p built into it
+// and the core reset at its start.
+struct Setup {
+  CoreHarness h;
+  memory::ICache ic{"icache", small_cache()};
+  explicit Setup(const Program& p) : h(p.timing, p.latency) {
+    ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
+    if (p.icache) h.core().set_icache(&ic);
+    p.build(h);
+    h.core().reset(B);
+  }
+};
+
 // mode 0: one run(); 1: run() in slices of `slice` cycles; 2: step() one instruction at a time;
 // 3: as the cluster's scheduler runs a core, up to each data access, then through it and on through
 // the accesses that start less than `slice` cycles after it.
 Outcome run_program(const Program& p, int mode, uint64_t slice = 3) {
-  CoreHarness h(p.timing, p.latency);
-  memory::ICache ic("icache", small_cache());
-  ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
-  if (p.icache) h.core().set_icache(&ic);
-  p.build(h);
-  h.core().reset(B);
+  Setup run(p);
+  CoreHarness& h = run.h;
   if (mode == 0) {
     h.core().run(200000);
   } else if (mode == 1) {
@@ -82,7 +91,7 @@ Outcome run_program(const Program& p, int mode, uint64_t slice = 3) {
     for (int n = 0; at != sim::Core::kNotAtAccess && n < 100000; ++n) at = h.core().run_from_access(200000, at + slice);
   }
   EXPECT_EQ(h.core().state(), sim::CoreState::kHalted) << "mode " << mode;
-  return outcome(h, p.icache ? &ic : nullptr);
+  return outcome(h, p.icache ? &run.ic : nullptr);
 }
 
 void expect_same(const Outcome& a, const Outcome& b, const char* what) {
@@ -376,19 +385,15 @@ void expect_trajectory_agrees(const Program& p, uint64_t max_slice = 64) {
   for (uint64_t slice = 1; slice < max_slice; ++slice) {
     std::vector<State> trajectory[2];
     for (int mode = 0; mode < 2; ++mode) {
-      CoreHarness h(p.timing, p.latency);
-      memory::ICache ic("icache", small_cache());
-      ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
-      if (p.icache) h.core().set_icache(&ic);
-      p.build(h);
-      h.core().reset(B);
+      Setup run(p);
+      CoreHarness& h = run.h;
       for (uint64_t t = slice; h.core().state() == sim::CoreState::kRunning && t < 100000; t += slice) {
         if (mode == 0) {
           h.core().run(t);
         } else {
           while (h.core().state() == sim::CoreState::kRunning && h.core().cycle() < t) h.core().step();
         }
-        trajectory[mode].push_back(state(h, ic));
+        trajectory[mode].push_back(state(h, run.ic));
       }
     }
     ASSERT_EQ(trajectory[0].size(), trajectory[1].size()) << "slice " << slice;
@@ -513,8 +518,8 @@ TEST(Superblock, ALoopReachingADeviceAgreesWithTheStep) {
   for (int retries : {0, 3}) expect_same(run_with_device(false, retries, polled).end, run_with_device(true, retries, polled).end, "polled");
 }
 
-// A loop entered at its condition (a jump to it first, as -Os compiles a while loop) and the
-// memory's slow path and a fault on the first access of a superblock piece, with a stall in front.
+// A loop entered at its condition (a jump to it first, as -Os compiles a while loop), and the
+// memory's slow path on the first access of a superblock piece, with a stall in front.
 TEST(Superblock, LoopsEnteredAtTheirConditionAndSlowSuperblockPiecesAgreeWithTheStep) {
   Program p;
   p.build = [](CoreHarness& h) {
@@ -555,61 +560,49 @@ TEST(Superblock, LoopsEnteredAtTheirConditionAndSlowSuperblockPiecesAgreeWithThe
   };
   expect_runs_agree(p);
   expect_trajectory_agrees(p, 24);
-  Outcome o[2];
-  for (int mode = 0; mode < 2; ++mode) {  // a fault on the superblock piece's load, after a load-use stall
-    CoreHarness h;
-    memory::ICache ic("icache", small_cache());
-    ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
-    h.core().set_icache(&ic);
+}
+
+// Runs p (mode 0: one run(); 2: stepped) up to the fault it must meet: the state it faults in.
+Outcome run_to_fault(const Program& p, int mode) {
+  Setup run(p);
+  CoreHarness& h = run.h;
+  bool faulted = false;
+  try {
+    if (mode == 0)
+      h.core().run(200000);
+    else
+      for (int n = 0; n < 1000; ++n) h.core().step();
+  } catch (const std::exception&) {
+    faulted = true;
+  }
+  EXPECT_TRUE(faulted) << "mode " << mode;
+  return outcome(h, p.icache ? &run.ic : nullptr);
+}
+
+// A fault on an access inside a loop run in place leaves the core as the step leaves it: the same
+// PC, clock and counts of the passes before it; on a load alone, and on a superblock piece's load
+// after a load-use stall, in a new line.
+TEST(Superblock, AFaultInsideALoopRunInPlaceAgreesWithTheStep) {
+  Program p;
+  p.build = [](CoreHarness& h) {
+    h.set(10, B + CoreHarness::kSize - 16);  // the fifth pass reads past the RAM
+    h.set(11, 100);
+    h.program({lw(5, 10, 0), lw(6, 10, 0), add(8, 8, 5), addi(10, 10, 4), addi(11, 11, -1), bne(11, 0, -20), kEbreak});
+  };
+  Outcome alone = run_to_fault(p, 0);
+  expect_same(alone, run_to_fault(p, 2), "fault");
+  EXPECT_EQ(alone.pc, B);  // the first load of the fifth pass
+  p.icache = true;
+  p.build = [](CoreHarness& h) {
     for (uint32_t i = 0; i < 8; ++i) h.poke32(kData + 4 * i, i < 5 ? kData + 64 : B + CoreHarness::kSize + 64);
     h.set(12, kData);
     h.set(11, 8);
     h.program({addi(0, 0, 0), addi(0, 0, 0), addi(0, 0, 0), lw(5, 12, 0), lw(6, 5, 0), add(8, 8, 6),
                addi(12, 12, 4), addi(11, 11, -1), bne(11, 0, -20), kEbreak});
-    h.core().reset(B);
-    bool faulted = false;
-    try {
-      if (mode == 0)
-        h.core().run(200000);
-      else
-        for (int n = 0; n < 1000; ++n) h.core().step();
-    } catch (const std::exception&) {
-      faulted = true;
-    }
-    EXPECT_TRUE(faulted);
-    o[mode] = outcome(h, &ic);
-  }
-  expect_same(o[0], o[1], "fault on a superblock piece");
-  EXPECT_EQ(o[0].pc, B + 16);  // the sixth pass's second load
-}
-
-// A fault on an access inside a loop run in place leaves the core as the step leaves it: the same
-// PC, clock and counts of the passes before it.
-TEST(Superblock, AFaultInsideALoopRunInPlaceAgreesWithTheStep) {
-  auto build = [](CoreHarness& h) {
-    h.set(10, B + CoreHarness::kSize - 16);  // the fifth pass reads past the RAM
-    h.set(11, 100);
-    h.program({lw(5, 10, 0), lw(6, 10, 0), add(8, 8, 5), addi(10, 10, 4), addi(11, 11, -1), bne(11, 0, -20), kEbreak});
   };
-  Outcome o[2];
-  for (int mode = 0; mode < 2; ++mode) {
-    CoreHarness h;
-    build(h);
-    h.core().reset(B);
-    bool faulted = false;
-    try {
-      if (mode == 0)
-        h.core().run(200000);
-      else
-        for (int n = 0; n < 1000; ++n) h.core().step();
-    } catch (const std::exception&) {
-      faulted = true;
-    }
-    EXPECT_TRUE(faulted) << "mode " << mode;
-    o[mode] = outcome(h, nullptr);
-  }
-  expect_same(o[0], o[1], "fault");
-  EXPECT_EQ(o[0].pc, B);  // the first load of the fifth pass
+  const Outcome piece = run_to_fault(p, 0);
+  expect_same(piece, run_to_fault(p, 2), "fault on a superblock piece");
+  EXPECT_EQ(piece.pc, B + 16);  // the sixth pass's second load
 }
 
 // The load stall's write-after-write term inside a superblock (sim/core/timing.hpp
