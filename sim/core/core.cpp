@@ -777,7 +777,8 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
                t.invalidations == code_cache_->invalidations() && t.mask_at_entry == hazard_mask_ &&
                t.line_at_entry == icache_line_ && t.may_access == may_access;
   if (known && !t.runs_in_place) return target;
-  for (unsigned j = 0; known && j < t.k; ++j) {  // its lines still in the shortcut table
+  // Its lines still in the shortcut table (a guard: the first pass, in the core's loop, files them).
+  for (unsigned j = 0; known && j < t.k; ++j) {
     const LoopPiece& p = t.pieces[j];
     known = (p.entry_line == nullptr || p.entry_line->line == p.entry_line_no) &&
             (p.cross_line == nullptr || p.cross_line->line == p.cross_line_no);
@@ -886,8 +887,9 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
       cycle += timing_.branch_taken_penalty;
     }
   } catch (...) {
-    // A fault on an access: the core stands where the step would have faulted (unless the fault
-    // came after the loop had settled, from the access finished as run_superblock finishes it).
+    // A guard: an access that could fault lies outside the RAM window and leaves the loop before it
+    // runs. Were one to throw, the core would stand where the step faults (unless the loop had
+    // settled already, for an access finished as run_superblock finishes it).
     if (!settled) settle(entered);  // (h.cycle is the piece's start: stored before its access)
     throw;
   }

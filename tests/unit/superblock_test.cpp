@@ -323,7 +323,8 @@ TEST(Superblock, ALoopOfSeveralPiecesAgreesWithTheStep) {
 
 // A loop run in place is described once and kept (sim/core/loop_trace.hpp): entered again after a
 // store into its code it runs the new code with its new timing (a mulh of 4 cycles where an addi
-// was), and after code 1 KB further on took its line's entry in the core's icache shortcut table.
+// was), and after code 1 KB further on took its line's entry in the core's icache shortcut table
+// (the core's loop files the line again on the first pass, before the kept body is used).
 TEST(Superblock, ALoopKeptForItsNextEntryFollowsItsCodeAndLines) {
   Program p;
   p.timing.mulh_cycles = 4;
