@@ -273,8 +273,6 @@ void Mchan::move_piecewise(Transfer& t, uint32_t word) {
 }
 
 // The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
-// and returns how many.
-// The beats that can go to the TCDM this cycle, one per port, oldest transfer first: fills ports_
 // and returns how many. A transfer's beats are ready in order (a later beat's bytes never arrive
 // earlier), so its candidates are the beats not done from next.beat up to the first one not ready,
 // at most 32 ahead.

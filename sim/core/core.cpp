@@ -777,7 +777,8 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
                t.invalidations == code_cache_->invalidations() && t.mask_at_entry == hazard_mask_ &&
                t.line_at_entry == icache_line_ && t.may_access == may_access;
   if (known && !t.runs_in_place) return target;
-  // Its lines still in the shortcut table (a guard: the first pass, in the core's loop, files them).
+  // Its lines still in the shortcut table (the pieces before lpc have not run yet this time when the
+  // loop is entered at its condition: other code may have taken their lines' entries meanwhile).
   for (unsigned j = 0; known && j < t.k; ++j) {
     const LoopPiece& p = t.pieces[j];
     known = (p.entry_line == nullptr || p.entry_line->line == p.entry_line_no) &&
@@ -788,13 +789,12 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
   const unsigned k = t.k;
   const uint64_t mask_at_entry = t.mask_at_entry;
 
-  // The counts of `passes` whole passes (each one's branch taken) and of the pieces before piece i
-  // of the next one, and the core's state at piece i's start, or after its issue (`entered`).
+  // The counts of `passes` whole passes (`taken` of them ending with the branch taken) and of the
+  // pieces before piece i of the next one, and the core's state at piece i's start, or after its
+  // issue.
   uint64_t passes = 0;
   unsigned i = 0;
-  bool entered = false, settled = false;
-  auto settle = [&](bool at_issue) {
-    settled = true;
+  auto settle = [&](bool at_issue, uint64_t taken) {
     for (unsigned j = 0; j < k; ++j) {
       const LoopPiece& p = pieces[j];
       const uint64_t times = passes + (j < i ? 1 : 0);
@@ -809,8 +809,8 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
       if (p.access == 2) stats_.stores += times;
     }
     stats_.branches += passes;
-    stats_.taken_branches += passes;
-    stats_.branch += passes * timing_.branch_taken_penalty;
+    stats_.taken_branches += taken;
+    stats_.branch += taken * timing_.branch_taken_penalty;
     const LoopPiece& before = pieces[i == 0 ? k - 1 : i - 1];
     prev_ = before.last;
     h.pc = pieces[i].pc;
@@ -827,79 +827,68 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
     }
   };
 
-  // The pass loop keeps the clock and until_ in registers: nothing a pass runs changes until_ (its
-  // accesses reach no device: one that would leaves the loop first); the hart's clock is stored
-  // before each piece's first instruction and wherever the loop ends.
+  // The pass loop keeps the clock and until_ in registers: nothing a pass runs changes until_ or
+  // throws (its accesses lie in the RAM window the inline paths serve, so they reach no device and
+  // cannot fault: one that would leaves the loop first); the hart's clock is stored before each
+  // piece's first instruction and wherever the loop ends.
   uint64_t cycle = h.cycle;
   const uint64_t until = until_;
-  try {
-    for (;; ++passes) {
-      for (i = 0; i < k; ++i) {
-        const LoopPiece& p = pieces[i];
-        if (cycle + p.fit >= until) [[unlikely]] {
-          h.cycle = cycle;
-          settle(false);
-          return p.pc;
-        }
-        // An access outside the RAM window the inline paths serve may reach a device, which may read
-        // the core's counts: the core's loop runs it, with the counts settled.
-        if (p.access != 0 && !view_.in_fast_ram(isa::effective_address(h, *p.d))) [[unlikely]] {
-          h.cycle = cycle;
-          settle(false);
-          return p.pc;
-        }
-        if (p.entry_line != nullptr) icache_->hit_shortcut(*p.entry_line, cycle);
-        entered = true;
-        h.pc = p.pc;
-        h.npc = p.npc;
+  for (;; ++passes) {
+    for (i = 0; i < k; ++i) {
+      const LoopPiece& p = pieces[i];
+      if (cycle + p.fit >= until) [[unlikely]] {
         h.cycle = cycle;
-        const isa::DecodedInsn& d = *p.d;
-        d.exec(h, d);
-        h.x[0] = 0;
-        uint32_t cost = p.lead;
-        if (p.access != 0) {
-          if (const uint32_t record = view_.access_record(); record != 0) [[unlikely]] {
-            if (record & memory::AddressSpace::kSlowAccess) {  // the rest as run_superblock and the step do it
-              settle(true);
-              finish_access(d, p.pc, p.step ? cost : cost + 1);
-              return h.pc;
-            }
-            view_.take_access_record();
-            count_external(p.access == 1, record);
-            cost += record;
-            if (!p.step && cycle + cost + p.cycles >= until) [[unlikely]] {  // only the access runs
-              settle(true);
-              count_access(d, p.access == 1);
-              return run_part(d, *p.b, p.pc, p.pc + d.len, cost);
-            }
+        settle(false, passes);
+        return p.pc;
+      }
+      // An access outside the RAM window the inline paths serve may reach a device, which may read
+      // the core's counts: the core's loop runs it, with the counts settled.
+      if (p.access != 0 && !view_.in_fast_ram(isa::effective_address(h, *p.d))) [[unlikely]] {
+        h.cycle = cycle;
+        settle(false, passes);
+        return p.pc;
+      }
+      if (p.entry_line != nullptr) icache_->hit_shortcut(*p.entry_line, cycle);
+      h.pc = p.pc;
+      h.npc = p.npc;
+      h.cycle = cycle;
+      const isa::DecodedInsn& d = *p.d;
+      d.exec(h, d);
+      h.x[0] = 0;
+      uint32_t cost = p.lead;
+      if (p.access != 0) {
+        if (const uint32_t record = view_.access_record(); record != 0) [[unlikely]] {
+          if (record & memory::AddressSpace::kSlowAccess) {  // the rest as run_superblock and the step do it
+            settle(true, passes);
+            finish_access(d, p.pc, p.step ? cost : cost + 1);
+            return h.pc;
+          }
+          view_.take_access_record();
+          count_external(p.access == 1, record);
+          cost += record;
+          if (!p.step && cycle + cost + p.cycles >= until) [[unlikely]] {  // only the access runs
+            settle(true, passes);
+            count_access(d, p.access == 1);
+            return run_part(d, *p.b, p.pc, p.pc + d.len, cost);
           }
         }
-        if (p.cross_line != nullptr) icache_->hit_shortcut(*p.cross_line, cycle + cost + p.cross_cycles);
-        cycle += cost + p.cycles;
-        h.pc = p.last_pc;
-        for (const isa::DecodedInsn *q = p.walk, *const end = p.end; q != end; q = next_slot(*q)) {
-          q->exec(h, *q);
-          h.x[0] = 0;
-        }
-        entered = false;
       }
-      if (!h.taken) break;
-      cycle += timing_.branch_taken_penalty;
+      if (p.cross_line != nullptr) icache_->hit_shortcut(*p.cross_line, cycle + cost + p.cross_cycles);
+      cycle += cost + p.cycles;
+      h.pc = p.last_pc;
+      for (const isa::DecodedInsn *q = p.walk, *const end = p.end; q != end; q = next_slot(*q)) {
+        q->exec(h, *q);
+        h.x[0] = 0;
+      }
     }
-  } catch (...) {
-    // A guard: an access that could fault lies outside the RAM window and leaves the loop before it
-    // runs. Were one to throw, the core would stand where the step faults (unless the loop had
-    // settled already, for an access finished as run_superblock finishes it).
-    if (!settled) settle(entered);  // (h.cycle is the piece's start: stored before its access)
-    throw;
+    if (!h.taken) break;
+    cycle += timing_.branch_taken_penalty;
   }
   // The branch fell through at the end of a pass: that pass is counted whole, its branch not taken.
   h.cycle = cycle;
   ++passes;
   i = 0;
-  settle(false);
-  --stats_.taken_branches;
-  stats_.branch -= timing_.branch_taken_penalty;
+  settle(false, passes - 1);
   hazard_mask_ = 0;
   h.pc = lpc + 2u * lb.halfwords;
   return h.pc;
