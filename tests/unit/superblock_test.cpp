@@ -127,6 +127,40 @@ void expect_runs_agree(const Program& p) {
   for (uint64_t limit : {1u, 2u, 4u, 9u}) expect_same(run_program(p, 3, limit), stepped, "stops at accesses");
 }
 
+// The state after every slice of `until` (run() up to t, t + slice, ...) against the step's at the
+// same instruction boundaries (stepped while its clock is before t): a loop run in place must stop
+// where the core's loop stops, not only end in the same state.
+void expect_trajectory_agrees(const Program& p, uint64_t max_slice = 64) {
+  struct State {
+    uint64_t cycle, instret, load_use, multicycle, jump, branch, memory, lookups;
+    uint32_t pc;
+    bool operator==(const State&) const = default;
+  };
+  auto state = [](CoreHarness& h, const memory::ICache& ic) {
+    const sim::CoreStats st = h.stats();
+    return State{h.core().cycle(), h.hart().instret, st.load_use, st.multicycle, st.jump, st.branch,
+                 st.memory, ic.stats().lookups, h.hart().pc};
+  };
+  for (uint64_t slice = 1; slice < max_slice; ++slice) {
+    std::vector<State> trajectory[2];
+    for (int mode = 0; mode < 2; ++mode) {
+      Setup run(p);
+      CoreHarness& h = run.h;
+      for (uint64_t t = slice; h.core().state() == sim::CoreState::kRunning && t < 100000; t += slice) {
+        if (mode == 0) {
+          h.core().run(t);
+        } else {
+          while (h.core().state() == sim::CoreState::kRunning && h.core().cycle() < t) h.core().step();
+        }
+        trajectory[mode].push_back(state(h, run.ic));
+      }
+    }
+    ASSERT_EQ(trajectory[0].size(), trajectory[1].size()) << "slice " << slice;
+    for (size_t n = 0; n < trajectory[0].size(); ++n)
+      ASSERT_TRUE(trajectory[0][n] == trajectory[1][n]) << "slice " << slice << ", stop " << n;
+  }
+}
+
 constexpr uint32_t kData = CoreHarness::kData;
 
 // 16 data words (i * mul + add) for a loop over them: x10 points at them, x11 counts them.
@@ -367,40 +401,26 @@ TEST(Superblock, ALoopKeptForItsNextEntryFollowsItsCodeAndLines) {
     h.at(B + 1024).emit(addi(15, 15, 1)).emit(jalr(0, 1, 0));
   };
   expect_runs_agree(p);
-}
 
-// The state after every slice of `until` (run() up to t, t + slice, ...) against the step's at the
-// same instruction boundaries (stepped while its clock is before t): a loop run in place must stop
-// where the core's loop stops, not only end in the same state.
-void expect_trajectory_agrees(const Program& p, uint64_t max_slice = 64) {
-  struct State {
-    uint64_t cycle, instret, load_use, multicycle, jump, branch, memory, lookups;
-    uint32_t pc;
-    bool operator==(const State&) const = default;
+  // A loop entered at its condition, whose body's line four functions of its cache set evict
+  // between entries: on the next entry the body has not run yet when its branch goes back to it,
+  // so the kept body's line is checked against the shortcut table (emptied by the refills), and the
+  // body's line is refilled as the step refills it.
+  p.build = [](CoreHarness& h) {
+    loop_data(h, 3, 1);
+    h.set(12, 4);                     // outer passes
+    h.set(13, kData);
+    h.program({addi(11, 0, 5),        // outer
+               jal(0, 76)});          // to the condition, B + 80
+    h.at(B + 64).emit(lw(6, 10, 0)).emit(add(9, 9, 6)).emit(addi(10, 10, 4)).emit(addi(11, 11, -1));  // body
+    h.emit(lw(5, 13, 0)).emit(bne(11, 0, -20));  // the condition (B + 80): back to the body
+    for (uint32_t k = 1; k <= 4; ++k) h.emit(jal(1, static_cast<int32_t>(B + 64 + 256 * k - h.cursor())));
+    h.emit(addi(12, 12, -1)).emit(bne(12, 0, -108)).emit(kEbreak);
+    for (uint32_t k = 1; k <= 4; ++k) h.at(B + 64 + 256 * k).emit(addi(15, 15, 1)).emit(jalr(0, 1, 0));
   };
-  auto state = [](CoreHarness& h, const memory::ICache& ic) {
-    const sim::CoreStats st = h.stats();
-    return State{h.core().cycle(), h.hart().instret, st.load_use, st.multicycle, st.jump, st.branch,
-                 st.memory, ic.stats().lookups, h.hart().pc};
-  };
-  for (uint64_t slice = 1; slice < max_slice; ++slice) {
-    std::vector<State> trajectory[2];
-    for (int mode = 0; mode < 2; ++mode) {
-      Setup run(p);
-      CoreHarness& h = run.h;
-      for (uint64_t t = slice; h.core().state() == sim::CoreState::kRunning && t < 100000; t += slice) {
-        if (mode == 0) {
-          h.core().run(t);
-        } else {
-          while (h.core().state() == sim::CoreState::kRunning && h.core().cycle() < t) h.core().step();
-        }
-        trajectory[mode].push_back(state(h, run.ic));
-      }
-    }
-    ASSERT_EQ(trajectory[0].size(), trajectory[1].size()) << "slice " << slice;
-    for (size_t n = 0; n < trajectory[0].size(); ++n)
-      ASSERT_TRUE(trajectory[0][n] == trajectory[1][n]) << "slice " << slice << ", stop " << n;
-  }
+  expect_runs_agree(p);
+  expect_trajectory_agrees(p, 24);
+  EXPECT_GT(run_program(p, 0).stats.imiss, 4u * 7u);  // the body's line missed on every entry
 }
 
 // Loops run in place, slice by slice against the step: one superblock (with a stall inside, with
