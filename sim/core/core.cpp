@@ -678,6 +678,12 @@ bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_a
   t.may_access = may_access;
   t.runs_in_place = false;
   t.k = 0;
+  // What may change by the loop's next entry (a body not run yet, a line not in the shortcut table):
+  // nothing is remembered, and the body is described again then.
+  const auto not_remembered = [&t] {
+    t.window = nullptr;
+    return false;
+  };
   uint64_t mask = t.mask_at_entry;
   uint32_t line = t.line_at_entry;
   for (uint32_t pc = target;;) {
@@ -685,10 +691,7 @@ bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_a
     if (off >= code_size_ || t.k == LoopTrace::kMaxPieces) return false;
     const Superblock& b = code_sums_[off >> 1];
     const isa::DecodedInsn& d = code_slots_[off >> 1];
-    if (b.state == Superblock::kUnknown) {  // not run yet (a loop entered at its condition): not remembered
-      t.window = nullptr;
-      return false;
-    }
+    if (b.state == Superblock::kUnknown) return not_remembered();  // not run yet (a loop entered at its condition)
     if (b.state != Superblock::kLine) return false;
     LoopPiece& p = t.pieces[t.k++];
     p = LoopPiece{};
@@ -707,19 +710,13 @@ bool Core::describe_loop(LoopTrace& t, uint32_t target, uint32_t lpc, bool may_a
       if (const uint32_t entry = pc >> icache_shift_; entry != line) {
         p.entry_line = &(*shortcuts_)[entry % memory::ICache::kShortcutLines];
         p.entry_line_no = entry;
-        if (p.entry_line->line != entry) {  // (not remembered: the next pass may file it)
-          t.window = nullptr;
-          return false;
-        }
+        if (p.entry_line->line != entry) return not_remembered();  // (the next pass may file it)
       }
       if (!p.step && b.cross != 0) {
         const uint32_t crossed = (pc + 2u * b.cross) >> icache_shift_;
         p.cross_line = &(*shortcuts_)[crossed % memory::ICache::kShortcutLines];
         p.cross_line_no = crossed;
-        if (p.cross_line->line != crossed) {
-          t.window = nullptr;
-          return false;
-        }
+        if (p.cross_line->line != crossed) return not_remembered();
       }
     }
     p.last = p.step ? &d : &d + b.last;
@@ -836,14 +833,11 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
   for (;; ++passes) {
     for (i = 0; i < k; ++i) {
       const LoopPiece& p = pieces[i];
-      if (cycle + p.fit >= until) [[unlikely]] {
-        h.cycle = cycle;
-        settle(false, passes);
-        return p.pc;
-      }
-      // An access outside the RAM window the inline paths serve may reach a device, which may read
-      // the core's counts: the core's loop runs it, with the counts settled.
-      if (p.access != 0 && !view_.in_fast_ram(isa::effective_address(h, *p.d))) [[unlikely]] {
+      // The core's loop takes the piece that would reach until_, and an access outside the RAM
+      // window the inline paths serve (it may reach a device, which may read the core's counts),
+      // with the counts settled.
+      if (cycle + p.fit >= until || (p.access != 0 && !view_.in_fast_ram(isa::effective_address(h, *p.d))))
+          [[unlikely]] {
         h.cycle = cycle;
         settle(false, passes);
         return p.pc;

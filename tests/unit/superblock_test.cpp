@@ -499,20 +499,21 @@ struct DeviceRun {
 };
 
 DeviceRun run_with_device(bool step, int retries, const std::vector<uint32_t>& code) {
-  CoreHarness h;
-  memory::ICache ic("icache", small_cache());
-  ic.add_cacheable(CoreHarness::kBase, CoreHarness::kSize);
-  h.core().set_icache(&ic);
   CountingDevice dev;
-  dev.core = &h.core();
   dev.retries = retries;
-  h.view().map_device(0x1A000000, 0x100, dev, 1, "counting");
-  h.set(10, 0x1A000000);
-  h.set(11, 6);
-  h.set(13, kData);
-  h.at(B);
-  for (uint32_t word : code) h.emit(word);
-  h.core().reset(B);
+  Program p;
+  p.icache = true;
+  p.build = [&](CoreHarness& h) {
+    h.view().map_device(0x1A000000, 0x100, dev, 1, "counting");
+    h.set(10, 0x1A000000);
+    h.set(11, 6);
+    h.set(13, kData);
+    h.at(B);
+    for (uint32_t word : code) h.emit(word);
+  };
+  Setup run(p);
+  CoreHarness& h = run.h;
+  dev.core = &h.core();
   for (int n = 0; h.core().state() == sim::CoreState::kRunning && n < 1000; ++n) {
     if (step)
       h.core().step();
@@ -520,7 +521,7 @@ DeviceRun run_with_device(bool step, int retries, const std::vector<uint32_t>& c
       h.core().run(200000);
   }
   EXPECT_EQ(h.core().state(), sim::CoreState::kHalted);
-  return {outcome(h, &ic), dev.seen};
+  return {outcome(h, &run.ic), dev.seen};
 }
 
 TEST(Superblock, ALoopReachingADeviceAgreesWithTheStep) {
@@ -529,6 +530,7 @@ TEST(Superblock, ALoopReachingADeviceAgreesWithTheStep) {
                                         sw(5, 13, 0),  // a store to RAM starts the branch's superblock
                                         addi(11, 11, -1), bne(11, 0, -20), kEbreak};
   const DeviceRun run = run_with_device(false, 0, marker), stepped = run_with_device(true, 0, marker);
+  EXPECT_EQ(run.seen.size(), 2u * 6u);  // the marker reached the device on each of the six passes
   EXPECT_EQ(run.seen, stepped.seen);
   expect_same(run.end, stepped.end, "marker");
   const std::vector<uint32_t> polled = {addi(12, 0, 0), addi(0, 0, 0),
@@ -536,7 +538,8 @@ TEST(Superblock, ALoopReachingADeviceAgreesWithTheStep) {
                                         addi(6, 6, 1),
                                         addi(7, 7, 1),  // B + 16: a new line
                                         beq(5, 0, -12), kEbreak};
-  for (int retries : {0, 3}) expect_same(run_with_device(false, retries, polled).end, run_with_device(true, retries, polled).end, "polled");
+  for (int retries : {0, 3})
+    expect_same(run_with_device(false, retries, polled).end, run_with_device(true, retries, polled).end, "polled");
 }
 
 // A loop entered at its condition (a jump to it first, as -Os compiles a while loop), and the
