@@ -23,3 +23,9 @@ add_test(NAME profile.dma_timeline
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_dma_check.py $<TARGET_FILE:gap8sim>
           ${GAP8SIM_WORKLOADS_DIR}/dma/dma_double_buffer.elf ${GAP8SIM_WORKLOADS_DIR}/dma/dma_l3.elf
           ${CMAKE_SOURCE_DIR}/workloads/dma/flash.bin ${CMAKE_CURRENT_BINARY_DIR}/profile_dma_check)
+# The timeline's sleep periods, from the cores' sleep hooks: eight cores on a mutex, cluster cores
+# waiting for the DMA, the FC woken by interrupts.
+add_test(NAME profile.sleep_timeline
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_sleep_check.py $<TARGET_FILE:gap8sim>
+          ${CMAKE_CURRENT_BINARY_DIR}/profile_sleep_check ${GAP8SIM_WORKLOADS_DIR}/cluster/cl_mutex.elf
+          ${GAP8SIM_WORKLOADS_DIR}/dma/dma_double_buffer.elf ${GAP8SIM_WORKLOADS_DIR}/tests/sdk_irq.elf)

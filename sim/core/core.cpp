@@ -1180,6 +1180,8 @@ template <bool kFromAccess>
 void Core::sleep_until(uint64_t cycle) {
   if (cycle > hart_.cycle) {
     stats_.*sleep_bucket_ += cycle - hart_.cycle;
+    if (sleep_hook_) [[unlikely]]
+      sleep_hook_(hart_.cycle, cycle);
     hart_.cycle = cycle;
   }
 }

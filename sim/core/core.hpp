@@ -183,6 +183,10 @@ class Core {
   /// sleep). A core already running is not affected.
   void wake(uint64_t cycle);
   void set_wake_hook(std::function<void()> f) { wake_hook_ = std::move(f); }
+  /// Called each time the core's clock jumps over a sleep (sleep_until, wake): the cycles
+  /// [from, to) it slept, in the bucket sleep_bucket() names. The timeline's sleep periods come from
+  /// it, so they cost nothing per instruction.
+  void set_sleep_hook(std::function<void(uint64_t from, uint64_t to)> f) { sleep_hook_ = std::move(f); }
   /// Called by a device during the current store (the profiler's region markers,
   /// sim/profile/region_device.hpp): the store is free. It adds no cycle to the core's clock and
   /// no count to its statistics (not even an instruction), as if it were not in the program; stalls
@@ -283,6 +287,7 @@ class Core {
   bool at_access_ = false;     ///< run(..., stop_at_memory) returned in front of a data access
   uint32_t access_addr_ = 0;   ///< that access's address
   std::function<void()> wake_hook_;
+  std::function<void(uint64_t, uint64_t)> sleep_hook_;
   std::function<void(unsigned)> irq_ack_;
   uint64_t interrupts_ = 0;
   bool irq_stop_ = false;        ///< run()'s loop was cut short for an interrupt

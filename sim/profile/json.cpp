@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 
 namespace gap8::profile {
@@ -226,6 +227,31 @@ const Json* find_member(const Json& object, const std::string& key) {
 
 std::string json_text(const Json& j, int indent) {
   return j.dump(indent > 0 ? indent : -1, ' ', false, Json::error_handler_t::replace);
+}
+
+void append_json(std::string& out, double v) {
+  // Where fmt's shortest form is nlohmann's (fixed notation, 1e-4 <= |v| < 1e15, or zero) with
+  // ".0" for a whole number; anything else through the serializer itself.
+  const double a = std::fabs(v);
+  if (!(a == 0.0 || (a >= 1e-4 && a < 1e15)) || std::signbit(v)) {
+    out += json_text(Json(v), 0);
+    return;
+  }
+  const size_t start = out.size();
+  fmt::format_to(std::back_inserter(out), "{}", v);
+  if (out.find_first_of(".e", start) == std::string::npos) out += ".0";
+}
+
+void append_json(std::string& out, const std::string& s) {
+  for (unsigned char c : s) {
+    if (c < 0x20 || c >= 0x7f || c == '"' || c == '\\') {  // escapes, or bytes that may not be UTF-8
+      out += json_text(Json(s), 0);
+      return;
+    }
+  }
+  out += '"';
+  out += s;
+  out += '"';
 }
 
 std::string xml_escape(std::string_view s) {

@@ -70,6 +70,11 @@ const Json* find_member(const Json& object, const std::string& key);
 /// spaces a level; indent 0 writes it all on one line. Bytes that are not UTF-8 become U+FFFD.
 std::string json_text(const Json& j, int indent = 2);
 
+/// Appends v as json_text writes it (a decimal point even when whole, the shortest form that reads
+/// back), or s as a JSON string, to out: for documents written piece by piece.
+void append_json(std::string& out, double v);
+void append_json(std::string& out, const std::string& s);
+
 /// s with XML/HTML escapes (& < > " '), for the JUnit file and the power page.
 std::string xml_escape(std::string_view s);
 

@@ -78,6 +78,13 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
   stacks_.resize(cores_.size());
   tracks_.resize(cores_.size());
   soc.region_device().set_listener(this);
+  if (options_.timeline) {
+    for (size_t i = 0; i < cores_.size(); ++i)
+      hooked_core(i).set_sleep_hook([this, i](uint64_t from, uint64_t to) {
+        sleep_event(static_cast<int>(i), from, to);
+        tracks_[i].last_sleep += to - from;
+      });
+  }
   dma::Mchan& mchan = soc.cluster().dma();
   set_dma_counters([&mchan] { return DmaBytes{mchan.stats().bytes_to_l1, mchan.stats().bytes_to_l2}; });
   // The engines' observers are called once per transfer: the byte bins always, the timeline's
@@ -103,8 +110,14 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
 
 Profiler::~Profiler() {
   soc_.region_device().set_listener(nullptr);
+  if (options_.timeline)
+    for (size_t i = 0; i < cores_.size(); ++i) hooked_core(i).set_sleep_hook({});
   soc_.cluster().dma().set_transfer_observer(nullptr);
   soc_.udma().set_transfer_observer(nullptr);
+}
+
+sim::Core& Profiler::hooked_core(size_t i) const {
+  return i == 0 ? soc_.fc() : soc_.cluster().core(static_cast<unsigned>(i - 1));
 }
 
 uint64_t Profiler::now_ps(int core_index) const {
@@ -248,30 +261,24 @@ void Profiler::leave_trap(CoreTrack& t, uint64_t now) {
   while (open && !t.stack.empty()) open = !pop_frame(t, now).trap;
 }
 
+// One sleep period of a core; one that starts where the core's last one ended extends it (a core
+// woken for a cycle already under way, a wake-up into another wait).
 void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle) {
   const soc::DomainClock& clk = *info_[core_index].clock;
-  if (!events_.empty()) {
-    TimelineEvent& last = events_.back();
-    if (last.core == core_index && last.category == "sleep" && last.end_ps == clk.ps(start_cycle)) {
-      last.end_ps = clk.ps(end_cycle);
-      return;
-    }
+  CoreTrack& t = tracks_[core_index];
+  if (t.sleep_event < events_.size() && events_[t.sleep_event].end_ps == clk.ps(start_cycle)) {
+    events_[t.sleep_event].end_ps = clk.ps(end_cycle);
+    return;
   }
+  t.sleep_event = events_.size();
   events_.push_back({core_index, "sleep", "sleep", clk.ps(start_cycle), clk.ps(end_cycle)});
 }
 
-void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) {
+void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t /*cycles*/) {
   int idx = 0;
   while (cores_[idx] != &c) ++idx;
   CoreTrack& t = tracks_[idx];
-  const sim::CoreStats& s = c.stats();
-  uint64_t total = s.cycles();
-  if (options_.timeline && s.sleep + s.dma_wait != t.last_sleep) {
-    uint64_t issue = c.cycle() - cycles;
-    sleep_event(idx, issue - (s.sleep + s.dma_wait - t.last_sleep), issue);
-    t.last_sleep = s.sleep + s.dma_wait;
-  }
-  if (!options_.functions) return;
+  const uint64_t total = c.stats().cycles();
   const sim::Symbol* fn = function_at(t, pc);
   if (!t.started) {
     t.started = true;

@@ -5,9 +5,11 @@
 // REGION_BEGIN and REGION_END it snapshots the statistics of every core (sim::CoreStats, whose
 // buckets add up to the core's cycles), and a region's figures are the differences. A core that
 // sleeps at that moment has not yet been charged its sleep (cores count sleep when they wake), so the
-// snapshot adds the sleep up to the marker's time. Function attribution and the timeline's sleep
-// periods need to see each instruction: they use the traced instantiation of the core loop
-// (sim/observer.hpp), so only runs that ask for them pay for them.
+// snapshot adds the sleep up to the marker's time. The timeline's sleep periods come from the cores'
+// sleep hooks (sim::Core::set_sleep_hook), called when a core's clock jumps over a sleep, so they
+// cost nothing per instruction either. Function attribution needs to see each instruction: it uses
+// the traced instantiation of the core loop (sim/observer.hpp), so only runs that ask for it pay
+// for it.
 //
 // Clocks: a region's `cycles` are counted on the clock of the core that marked it (its owner). Other
 // cores of the same domain are snapshot at the owner's time, within the length of one of their
@@ -104,7 +106,7 @@ struct TimelineEvent {
 
 struct ProfilerOptions {
   bool functions = false;  ///< attribute cycles to ELF functions (uses the traced loop)
-  bool timeline = false;   ///< record the events of --timeline (sleep periods use the traced loop)
+  bool timeline = false;   ///< record the events of --timeline (sleep periods from the sleep hooks)
 };
 
 class Profiler final : public RegionListener, public sim::RetireObserver {
@@ -115,7 +117,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   ~Profiler() override;
 
   /// True when the profiler must see every retired instruction (install it as the cores' observer).
-  bool wants_retire() const { return options_.functions || options_.timeline; }
+  bool wants_retire() const { return options_.functions; }
 
   /// DMA hook: a function that returns the DMA bytes moved so far (snapshot at region markers).
   void set_dma_counters(std::function<DmaBytes()> f) { dma_counters_ = std::move(f); }
@@ -177,7 +179,8 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   };
   struct CoreTrack {
     uint64_t last_cycles = 0;  ///< stats cycles at the previous retire
-    uint64_t last_sleep = 0;
+    uint64_t last_sleep = 0;   ///< sleep + dma_wait cycles the timeline has recorded
+    size_t sleep_event = SIZE_MAX;  ///< index in events_ of the core's last sleep period
     bool started = false;
     const sim::Symbol* cur = nullptr;
     uint32_t lo = 0, hi = 0;   ///< address range [lo, hi) of cur (empty: the first retire looks it up)
@@ -187,6 +190,8 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   };
 
   const sim::Core& core(unsigned i) const { return *cores_[i]; }
+  /// Core i of cores_ as the SoC holds it (to install its sleep hook).
+  sim::Core& hooked_core(size_t i) const;
   uint64_t now_ps(int core_index) const;
   std::vector<Breakdown> snapshot(uint64_t t_ps) const;
   DmaBytes dma_now() const { return dma_counters_ ? dma_counters_() : DmaBytes{}; }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 
 #include "sim/version.hpp"
 
@@ -314,48 +315,40 @@ std::string report_table(const Profiler& p, const soc::RunResult& run, unsigned 
   return out;
 }
 
-Json timeline_json(const Profiler& p) {
-  Json ev = Json::array();
-  auto meta = [&](int tid, const std::string& name) {
-    Json m = Json::object();
-    m["name"] = "thread_name";
-    m["ph"] = "M";
-    m["pid"] = 0;
-    m["tid"] = tid;
-    Json a = Json::object();
-    a["name"] = name;
-    m["args"] = std::move(a);
-    ev.push_back(std::move(m));
+// Written event by event: a document of tens of thousands of events built as a Json tree first
+// took longer than the run that recorded them.
+std::string timeline_text(const Profiler& p) {
+  std::string out = R"({"traceEvents":[)";
+  auto meta = [&](const char* kind, int tid, const std::string& name) {
+    fmt::format_to(std::back_inserter(out), R"({{"name":"{}","ph":"M","pid":0,"tid":{},"args":{{"name":)", kind, tid);
+    append_json(out, name);
+    out += "}}";
   };
-  Json pm = Json::object();
-  pm["name"] = "process_name";
-  pm["ph"] = "M";
-  pm["pid"] = 0;
-  pm["tid"] = 0;
-  Json pa = Json::object();
-  pa["name"] = "GAP8";
-  pm["args"] = std::move(pa);
-  ev.push_back(std::move(pm));
-  for (unsigned c = 0; c < p.cores().size(); ++c) meta(static_cast<int>(c), p.cores()[c].name);
+  meta("process_name", 0, "GAP8");
+  for (unsigned c = 0; c < p.cores().size(); ++c) {
+    out += ',';
+    meta("thread_name", static_cast<int>(c), p.cores()[c].name);
+  }
   int max_engine = -1;
   for (const TimelineEvent& e : p.timeline())
     if (e.core < 0) max_engine = std::max(max_engine, -1 - e.core);
-  for (int e = 0; e <= max_engine; ++e) meta(100 + e, e == 0 ? "cluster DMA" : e == 1 ? "micro-DMA" : fmt::format("DMA {}", e));
-  for (const TimelineEvent& e : p.timeline()) {
-    Json o = Json::object();
-    o["name"] = e.name;
-    o["cat"] = e.category;
-    o["ph"] = "X";
-    o["pid"] = 0;
-    o["tid"] = e.core >= 0 ? e.core : 100 + (-1 - e.core);
-    o["ts"] = static_cast<double>(e.start_ps) / 1e6;
-    o["dur"] = static_cast<double>(e.end_ps - e.start_ps) / 1e6;
-    ev.push_back(std::move(o));
+  for (int e = 0; e <= max_engine; ++e) {
+    out += ',';
+    meta("thread_name", 100 + e, e == 0 ? "cluster DMA" : e == 1 ? "micro-DMA" : fmt::format("DMA {}", e));
   }
-  Json j = Json::object();
-  j["traceEvents"] = std::move(ev);
-  j["displayTimeUnit"] = "ns";
-  return j;
+  for (const TimelineEvent& e : p.timeline()) {
+    out += R"(,{"name":)";
+    append_json(out, e.name);
+    out += R"(,"cat":)";
+    append_json(out, e.category);
+    fmt::format_to(std::back_inserter(out), R"(,"ph":"X","pid":0,"tid":{},"ts":)", e.core >= 0 ? e.core : 100 + (-1 - e.core));
+    append_json(out, static_cast<double>(e.start_ps) / 1e6);
+    out += R"(,"dur":)";
+    append_json(out, static_cast<double>(e.end_ps - e.start_ps) / 1e6);
+    out += '}';
+  }
+  out += R"(],"displayTimeUnit":"ns"})";
+  return out;
 }
 
 }  // namespace gap8::profile

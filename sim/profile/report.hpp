@@ -23,8 +23,9 @@ Json report_json(const Profiler& p, const soc::Gap8Soc& soc, const soc::RunResul
 std::string report_csv(const Profiler& p, const soc::RunResult& run);
 /// The terminal table: regions with cycles, MAC/cycle, IPC, imbalance and the stall split.
 std::string report_table(const Profiler& p, const soc::RunResult& run, unsigned top_functions);
-/// Trace-event JSON ({"traceEvents": [...]}): one track per core (regions, sleep), one per DMA engine.
-Json timeline_json(const Profiler& p);
+/// Trace-event JSON text ({"traceEvents": [...]}) on one line: one track per core (regions, sleep),
+/// one per DMA engine.
+std::string timeline_text(const Profiler& p);
 
 /// A region's identity in the JSON reports: name, parent, owner, calls (the timed and the
 /// functional report add their figures after it).

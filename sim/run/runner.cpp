@@ -252,7 +252,7 @@ RunOutcome run(const RunSpec& spec, const Log& log_in) {
       if (!spec.want_report) out.report_json.clear();
     }
     if (!spec.report_csv.empty()) files.csv.write(profile::report_csv(*profiler, out.result));
-    if (!spec.timeline.empty()) files.timeline.write(profile::json_text(profile::timeline_json(*profiler), 0) + "\n");
+    if (!spec.timeline.empty()) files.timeline.write(profile::timeline_text(*profiler) + "\n");
     if (!budgets.empty() && out.end == End::kExit) check_budgets(budgets, *profiler, spec, log, out, files.junit);
   }
 

@@ -136,3 +136,23 @@ TEST(Json, ReadsAndWritesTheSameInACommaDecimalLocale) {
             "1:2: integer 99999999999999999999 out of range (from -9223372036854775808 to 18446744073709551615)");
   EXPECT_EQ(error_of("[1e999]"), "1:2: number 1e999 out of range");
 }
+
+// Documents written piece by piece (the timeline) read as json_text writes them: a decimal point in
+// whole numbers, the shortest form, exponents where nlohmann uses them; strings escaped, bytes that
+// are not UTF-8 replaced.
+TEST(Json, AppendedScalarsReadAsJsonTextWritesThem) {
+  for (double v : {0.0, -0.0, 1.0, 50.0, 0.01, 26.62, 1.0 / 3.0, 1e-4, 9.9999e-5, 1e-5, 123456.789, 1e14,
+                   999999999999999.9, 1e15, 1e16, 2.5e300, -3.75, -1e-7, 4.35599356e-3,
+                   std::numeric_limits<double>::min(), std::numeric_limits<double>::max()}) {
+    std::string out = "x", want = "x";
+    append_json(out, v);
+    want += json_text(Json(v), 0);
+    EXPECT_EQ(out, want) << v;
+  }
+  for (std::string v : {"", "L2->L1 32 B (CL0)", "say \"hi\"", "back\\slash", "tab\there", "\x01", "caf\xc3\xa9",
+                        "bad \xff byte", "~\x7f"}) {
+    std::string out;
+    append_json(out, v);
+    EXPECT_EQ(out, json_text(Json(v), 0)) << v;
+  }
+}

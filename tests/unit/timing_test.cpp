@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core_harness.hpp"
 #include "sim/core/timing.hpp"
@@ -422,6 +424,35 @@ TEST(Timing, SleepUntilCountsSleepCycles) {
   EXPECT_EQ(h.core().cycle(), 50u);
   EXPECT_EQ(h.stats().sleep, 49u);
   EXPECT_EQ(h.stats().cycles(), 50u);
+}
+
+// The timeline's sleep periods: the hook sees each jump of the clock over a sleep, from where the
+// core stood to where it wakes, in the bucket the sleep is counted in; nothing else calls it.
+TEST(Timing, TheSleepHookSeesEachSleepWhereItLies) {
+  CoreHarness h;
+  h.program({rv::kWfi, rv::kWfi, rv::kEbreak});
+  h.core().reset(kB);
+  std::vector<std::pair<uint64_t, uint64_t>> seen;
+  std::vector<uint64_t> dma_wait_then;
+  h.core().set_sleep_hook([&](uint64_t from, uint64_t to) {
+    seen.emplace_back(from, to);
+    dma_wait_then.push_back(h.stats().dma_wait);
+  });
+  h.core().run(1000);
+  ASSERT_EQ(h.core().state(), sim::CoreState::kSleeping);
+  const uint64_t slept_at = h.core().cycle();
+  h.core().wake(40);
+  h.core().run(1000);
+  ASSERT_EQ(h.core().state(), sim::CoreState::kSleeping);
+  const uint64_t second = h.core().cycle();
+  h.core().block(&sim::CoreStats::dma_wait);  // the next sleep counted as a DMA wait
+  h.core().sleep_until(second + 25);
+  h.core().sleep_until(second + 25);  // no jump: no call
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0], std::make_pair(slept_at, uint64_t{40}));
+  EXPECT_EQ(seen[1], std::make_pair(second, second + 25));
+  EXPECT_EQ(dma_wait_then[1], 25u);  // counted before the hook is called
+  EXPECT_EQ(h.stats().sleep + h.stats().dma_wait, (40 - slept_at) + 25);
 }
 
 }  // namespace
