@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <climits>
 #include <cmath>
 #include <map>
@@ -65,12 +66,47 @@ double silicon_chip_mw(const PowerMeter& m, bool& fitted) {
   return 0;
 }
 
-/// The top-level region active at time t (the lowest core index wins), or "".
-std::string region_at(const PowerMeter& m, uint64_t t) {
-  const PowerMeter::Interval* best = nullptr;
-  for (const auto& iv : m.intervals())
-    if (iv.depth == 0 && iv.t0_ps <= t && t < iv.t1_ps && (best == nullptr || iv.core < best->core)) best = &iv;
-  return best ? best->name : "";
+/// The top-level region active at each time of an increasing sequence (the lowest core index wins),
+/// or "": per core its top-level executions in time order (a core's top-level regions follow each
+/// other), each with a cursor that only moves forward.
+class RegionAt {
+ public:
+  explicit RegionAt(const PowerMeter& m) {
+    for (const auto& iv : m.intervals()) {
+      if (iv.depth != 0) continue;
+      if (static_cast<size_t>(iv.core) >= cores_.size()) cores_.resize(static_cast<size_t>(iv.core) + 1);
+      cores_[static_cast<size_t>(iv.core)].list.push_back(&iv);
+    }
+    for (Track& c : cores_)
+      std::stable_sort(c.list.begin(), c.list.end(), [](auto* a, auto* b) { return a->t0_ps < b->t0_ps; });
+  }
+  /// t no earlier than at the call before.
+  const std::string& operator()(uint64_t t) {
+    for (Track& c : cores_) {
+      while (c.next < c.list.size() && c.list[c.next]->t1_ps <= t) ++c.next;
+      if (c.next < c.list.size() && c.list[c.next]->t0_ps <= t) return c.list[c.next]->name;
+    }
+    return none_;
+  }
+
+ private:
+  struct Track {
+    std::vector<const PowerMeter::Interval*> list;
+    size_t next = 0;
+  };
+  std::vector<Track> cores_;
+  const std::string none_;
+};
+
+// printf's %.9g and %.6f (as fmt's {:.9g} and {:.6f}) without a format string read per number: a
+// waveform holds millions of them.
+void append_g9(std::string& s, double v) {
+  char b[40];
+  s.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::general, 9).ptr);
+}
+void append_f6(std::string& s, double v) {
+  char b[400];  // (a double's whole digits, 309 at most, and the six decimals)
+  s.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::fixed, 6).ptr);
 }
 
 std::string vcd_id(size_t i) {
@@ -320,13 +356,25 @@ std::string waveform_csv(const PowerMeter& m) {
   std::string s = "time_us,bin_us";
   for (Domain d : ds) s += fmt::format(",{}_mw", kDomainNames[d]);
   s += ",chip_mw,total_mw,region\n";
+  RegionAt region_at(m);
   for (const auto& b : m.bins()) {
     double dt = static_cast<double>(b.t1_ps - b.t0_ps) * 1e-12;
-    s += fmt::format("{:.6f},{:.6f}", static_cast<double>(b.t0_ps) * 1e-6, dt * 1e6);
+    append_f6(s, static_cast<double>(b.t0_ps) * 1e-6);
+    s += ',';
+    append_f6(s, dt * 1e6);
     double total = 0;
     for (double j : b.joules) total += j;
-    for (Domain d : ds) s += fmt::format(",{:.9g}", mw(b.joules[d], dt));
-    s += fmt::format(",{:.9g},{:.9g},{}\n", mw(b.joules[kSoc] + b.joules[kCluster], dt), mw(total, dt), region_at(m, b.t0_ps));
+    for (Domain d : ds) {
+      s += ',';
+      append_g9(s, mw(b.joules[d], dt));
+    }
+    s += ',';
+    append_g9(s, mw(b.joules[kSoc] + b.joules[kCluster], dt));
+    s += ',';
+    append_g9(s, mw(total, dt));
+    s += ',';
+    s += region_at(b.t0_ps);
+    s += '\n';
   }
   return s;
 }
@@ -351,39 +399,61 @@ std::string waveform_vcd(const PowerMeter& m, const std::string& program) {
     s += fmt::format("$var wire 1 {} {}_{} $end\n", w, sanitize(iv.name), core);
   }
   s += "$upscope $end\n$enddefinitions $end\n";
-  // Changes by time: region edges (ends before begins at the same time) and bin values.
-  std::multimap<uint64_t, std::string> changes;
+  // Changes by time: region edges (ends before begins at the same time), then the bin that starts
+  // there. The edges are few and sorted once; the bins, in time order, are merged with them.
+  std::vector<std::pair<uint64_t, std::string>> edges;
   for (const auto& iv : m.intervals()) {
     const std::string& w = wires[{iv.name, iv.core}];
-    changes.emplace(iv.t0_ps, "1" + w);
-    changes.emplace(iv.t1_ps, "0" + w);
+    edges.emplace_back(iv.t0_ps, "1" + w);
+    edges.emplace_back(iv.t1_ps, "0" + w);
   }
-  for (const auto& b : m.bins()) {
-    double dt = static_cast<double>(b.t1_ps - b.t0_ps) * 1e-12, total = 0;
-    std::string v;
-    size_t i = 0;
-    for (Domain d : ds) v += fmt::format("r{:.9g} {}\n", mw(b.joules[d], dt), vcd_id(i++));
-    for (double j : b.joules) total += j;
-    v += fmt::format("r{:.9g} {}", mw(total, dt), vcd_id(i));
-    changes.emplace(b.t0_ps, v);
-  }
+  std::stable_sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return a.second[0] == '0' && b.second[0] != '0';
+  });
   s += "#0\n$dumpvars\n";
   for (size_t i = 0; i <= ds.size(); ++i) s += fmt::format("r0 {}\n", vcd_id(i));
   for (const auto& [k, w] : wires) s += "0" + w + "\n";
   s += "$end\n";
   uint64_t now = 0;
-  // Ends first at equal times so that back-to-back regions show a 1 -> 0 -> 1 in order.
-  std::vector<std::pair<uint64_t, std::string>> ordered(changes.begin(), changes.end());
-  std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    return a.second[0] == '0' && b.second[0] != '0';
-  });
-  for (const auto& [t, v] : ordered) {
+  auto at = [&](uint64_t t) {
     if (t != now) {
-      s += fmt::format("#{}\n", t);
+      s += '#';
+      s += std::to_string(t);
+      s += '\n';
       now = t;
     }
-    s += v + "\n";
+  };
+  std::vector<std::string> ids;
+  for (size_t i = 0; i <= ds.size(); ++i) ids.push_back(vcd_id(i));
+  size_t e = 0;
+  for (const auto& b : m.bins()) {
+    for (; e < edges.size() && edges[e].first <= b.t0_ps; ++e) {
+      at(edges[e].first);
+      s += edges[e].second;
+      s += '\n';
+    }
+    at(b.t0_ps);
+    double dt = static_cast<double>(b.t1_ps - b.t0_ps) * 1e-12, total = 0;
+    size_t i = 0;
+    for (Domain d : ds) {
+      s += 'r';
+      append_g9(s, mw(b.joules[d], dt));
+      s += ' ';
+      s += ids[i++];
+      s += '\n';
+    }
+    for (double j : b.joules) total += j;
+    s += 'r';
+    append_g9(s, mw(total, dt));
+    s += ' ';
+    s += ids[i];
+    s += '\n';
+  }
+  for (; e < edges.size(); ++e) {
+    at(edges[e].first);
+    s += edges[e].second;
+    s += '\n';
   }
   if (!m.bins().empty()) s += fmt::format("#{}\n", std::max(now + 1, m.bins().back().t1_ps));
   return s;
