@@ -219,6 +219,7 @@ const sim::Symbol* Profiler::function_at(CoreTrack& t, uint32_t pc) {
   if (pc - t.lo < t.hi - t.lo) return t.cur;
   const sim::Symbol* s = symbols_.find(pc);
   t.cur = s;
+  t.cur_counters = &t.fns[s];
   if (s != nullptr && s->size != 0 && pc - s->addr < s->size) {
     t.lo = s->addr;
     t.hi = s->addr + s->size;
@@ -275,11 +276,9 @@ void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cy
 }
 
 void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t /*cycles*/) {
-  int idx = 0;
-  while (cores_[idx] != &c) ++idx;
-  CoreTrack& t = tracks_[idx];
+  CoreTrack& t = track_of(c);
   const uint64_t total = c.stats().cycles();
-  const sim::Symbol* fn = function_at(t, pc);
+  const sim::Symbol* fn = pc - t.lo < t.hi - t.lo ? t.cur : function_at(t, pc);
   if (!t.started) {
     t.started = true;
     enter(t, fn, t.last_cycles);
@@ -288,7 +287,7 @@ void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc
     // runs in a frame of its own, which its mret leaves.
     enter(t, fn, t.last_cycles, false, true);
   }
-  FnCounters& f = t.fns[fn];
+  FnCounters& f = *t.cur_counters;  // (fns[fn])
   f.exclusive += total - t.last_cycles;
   ++f.instructions;
   t.last_cycles = total;

@@ -183,6 +183,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
     size_t sleep_event = SIZE_MAX;  ///< index in events_ of the core's last sleep period
     bool started = false;
     const sim::Symbol* cur = nullptr;
+    FnCounters* cur_counters = nullptr;  ///< fns[cur] (the map's nodes stay where they are)
     uint32_t lo = 0, hi = 0;   ///< address range [lo, hi) of cur (empty: the first retire looks it up)
     uint32_t next_pc = 0;      ///< where the last retired instruction went on (its npc)
     std::vector<Frame> stack;
@@ -190,6 +191,16 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   };
 
   const sim::Core& core(unsigned i) const { return *cores_[i]; }
+  /// The track of core c (cores_[i]'s is tracks_[i]); the last one found is tried first.
+  CoreTrack& track_of(const sim::Core& c) {
+    if (&c != last_core_) [[unlikely]] {
+      size_t i = 0;
+      while (cores_[i] != &c) ++i;
+      last_core_ = &c;
+      last_track_ = &tracks_[i];
+    }
+    return *last_track_;
+  }
   /// Core i of cores_ as the SoC holds it (to install its sleep hook).
   sim::Core& hooked_core(size_t i) const;
   uint64_t now_ps(int core_index) const;
@@ -213,6 +224,8 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   std::map<std::string, size_t> by_name_;
   std::vector<Breakdown> total_;
   std::vector<CoreTrack> tracks_;
+  const sim::Core* last_core_ = nullptr;
+  CoreTrack* last_track_ = nullptr;
   std::vector<TimelineEvent> events_;
   std::vector<std::string> warnings_;
   std::function<DmaBytes()> dma_counters_;
