@@ -2,7 +2,7 @@
 """Runs gap8sim on workloads/profile/prof_regions.elf with every profiler output and checks them:
 the JSON report against its schema (README.md "Profiling", version 3), the known cycle counts,
 that each region's stall buckets add up to each core's cycles, the CSV header, and the timeline
-(trace-event JSON with the regions on the FC track).  usage: profile_check.py GAP8SIM ELF OUTDIR"""
+(trace-event JSON with the regions on the FC track), and --profile-functions with and without N.  usage: profile_check.py GAP8SIM ELF OUTDIR"""
 import json, os, subprocess, sys
 
 sim, elf, out = sys.argv[1:4]
@@ -119,6 +119,13 @@ warm_ev = [e for e in ev if e.get("name") == "warm" and e.get("ph") == "X"]
 check(len(warm_ev) == 1 and abs(warm_ev[0]["dur"] - 100 * 0.02) < 1e-9, "timeline: warm lasts 100 FC cycles (2 us at 50 MHz)")
 check(any(e.get("ph") == "M" and e.get("name") == "thread_name" and e.get("args", {}).get("name") == "CL7" for e in ev),
       "timeline: a track per core")
+
+# --profile-functions with its value left out and the program next ("--profile-functions prog.elf"):
+# the default 20 functions; with a number next, that many.
+for args, top in ((["--profile-functions", elf], 20), (["--profile-functions", "3", elf], 3)):
+    q = subprocess.run([sim] + args, capture_output=True, text=True)
+    check(q.returncode == 0 and f"--- functions on FC (top {top} by exclusive cycles" in q.stdout,
+          f"{' '.join(args)}: exit {q.returncode}, {q.stderr.strip()}")
 
 if errors:
     print("\n".join(errors))

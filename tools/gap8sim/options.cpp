@@ -8,6 +8,9 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/error.hpp"
 
@@ -69,10 +72,28 @@ class Table {
   /// An option whose value may be left out (--profile-functions [N]).
   void optional_value(const char* name, const char* implicit, const char* help, std::function<void(const std::string&)> f) {
     d_.add_options()(name, po::value<std::string>()->implicit_value(implicit)->notifier(std::move(f)), help);
+    optional_.emplace_back(std::string("--") + name, implicit);
+  }
+
+  /// The command line as Boost reads it: an optional-value option written alone, followed by a
+  /// word that is not a number (`--profile-functions prog.elf`), takes its implicit value, so the
+  /// word stays the program (Boost would take it as the option's value).
+  std::vector<std::string> arguments(int argc, char** argv) const {
+    std::vector<std::string> a(argv, argv + argc);
+    for (size_t i = 1; i < a.size(); ++i) {
+      for (const auto& [opt, implicit] : optional_) {
+        if (a[i] != opt) continue;
+        const bool number = i + 1 < a.size() && !a[i + 1].empty() &&
+                            a[i + 1].find_first_not_of("0123456789") == std::string::npos;
+        if (!number) a[i] += "=" + implicit;
+      }
+    }
+    return a;
   }
 
  private:
   po::options_description& d_;
+  std::vector<std::pair<std::string, std::string>> optional_;
 };
 
 template <typename T>
@@ -204,7 +225,12 @@ Command parse_command_line(int argc, char** argv) {
   pos.add("program", 1);
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    const std::vector<std::string> args = table.arguments(argc, argv);
+    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end()))
+                  .options(opts)
+                  .positional(pos)
+                  .run(),
+              vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw UsageError(fmt::format("{} (try --help)", e.what()));
