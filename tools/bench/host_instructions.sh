@@ -3,18 +3,21 @@
 # wall time): runs gap8sim on a program for a bounded number of FC cycles and divides the host
 # instruction count by the simulated instructions that gap8sim reports. Start-up is included.
 #
-#   tools/bench/host_instructions.sh [GAP8SIM] [PROGRAM.elf] [FC_CYCLES]
-# Defaults: build/release/gap8sim, build/release/workloads/bench/cl_compute.elf, 600000.
+#   tools/bench/host_instructions.sh [GAP8SIM] [PROGRAM.elf] [FC_CYCLES] [GAP8SIM OPTIONS...]
+# Defaults: build/release/gap8sim, build/release/workloads/bench/cl_compute.elf, 600000. Options
+# after the three are passed to gap8sim beside --summary (the cost of --timeline FILE, --power-csv
+# FILE, --profile-functions=20, ...).
 set -euo pipefail
 sim=${1:-build/release/gap8sim}
 elf=${2:-build/release/workloads/bench/cl_compute.elf}
 cycles=${3:-600000}
+shift $(( $# < 3 ? $# : 3 ))
 command -v valgrind >/dev/null || { echo "host_instructions: valgrind is not installed" >&2; exit 69; }
 out=$(mktemp)
 trap 'rm -f "$out" "$out.cg"' EXIT
 # Exit 124 is the cycle limit we asked for; anything else but 0 is an error.
 set +e
-valgrind --tool=callgrind --callgrind-out-file="$out.cg" "$sim" --summary --max-cycles "$cycles" \
+valgrind --tool=callgrind --callgrind-out-file="$out.cg" "$sim" --summary --max-cycles "$cycles" "$@" \
   "$elf" >"$out" 2>"$out.err"
 rc=$?
 set -e
