@@ -315,8 +315,8 @@ std::string report_table(const Profiler& p, const soc::RunResult& run, unsigned 
   return out;
 }
 
-// Written event by event: a document of tens of thousands of events built as a Json tree first
-// took longer than the run that recorded them.
+// Written event by event into one string: a frame's timeline holds tens of thousands of events,
+// which as a Json tree would take several times the memory and time of the text itself.
 std::string timeline_text(const Profiler& p) {
   std::string out = R"({"traceEvents":[)";
   auto meta = [&](const char* kind, int tid, const std::string& name) {
