@@ -83,11 +83,14 @@ std::string TraceFilter::set_cycles(const std::string& range) {
 Tracer::Tracer(std::FILE* out, const SymbolTable* symbols, TraceFilter filter)
     : out_(out), symbols_(symbols), filter_(std::move(filter)) {}
 
+bool Tracer::may_trace(const Core& core) const {
+  return filter_.cores.empty() ||
+         std::find(filter_.cores.begin(), filter_.cores.end(), core.name()) != filter_.cores.end();
+}
+
 bool Tracer::wanted(const Core& core, uint32_t pc, uint64_t start) const {
   if (start < filter_.cycle_lo || start >= filter_.cycle_hi) return false;
-  if (!filter_.cores.empty() &&
-      std::find(filter_.cores.begin(), filter_.cores.end(), core.name()) == filter_.cores.end())
-    return false;
+  if (!may_trace(core)) return false;
   if (filter_.pcs.empty()) return true;
   for (const TraceFilter::Range& r : filter_.pcs)
     if (pc >= r.lo && pc < r.hi) return true;

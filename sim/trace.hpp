@@ -49,6 +49,8 @@ class Tracer final : public RetireObserver {
   Tracer(std::FILE* out, const SymbolTable* symbols, TraceFilter filter = {});
   void retire(const Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) override;
   uint64_t lines() const { return lines_; }
+  /// Whether the filter lets any instruction of this core through (its core names alone).
+  bool may_trace(const Core& core) const;
 
  private:
   bool wanted(const Core& core, uint32_t pc, uint64_t start) const;

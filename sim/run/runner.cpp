@@ -187,7 +187,15 @@ RunOutcome run(const RunSpec& spec, const Log& log_in) {
       observer = profiler.get();
     }
   }
-  if (observer != nullptr) soc.set_observer(observer);
+  if (observer != nullptr) {
+    soc.set_observer(observer);
+    // A trace of some cores alone: the others keep the fast loop (the tracer would skip them all).
+    if (observer == tracer.get()) {
+      if (!tracer->may_trace(soc.fc())) soc.fc().set_observer(nullptr);
+      for (unsigned c = 0; c < soc.cluster().cores(); ++c)
+        if (!tracer->may_trace(soc.cluster().core(c))) soc.cluster().core(c).set_observer(nullptr);
+    }
+  }
   power.attach(soc);
   std::unique_ptr<debug::GdbServer> gdb;
   if (spec.gdb_port) {

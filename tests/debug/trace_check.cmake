@@ -2,7 +2,9 @@
 #   MODE=golden:  the trace of trace_demo (--trace-symbol trace_demo) equals EXPECTED, a recording
 #                 of gap8sim's own trace (regression check) whose first lines may be comments ("# ...").
 #   MODE=cycles:  --summary with a trace of every core equals --summary without one (simulated time,
-#                 cycles, instructions and per-core counts; host time excluded).
+#                 cycles, instructions and per-core counts; host time excluded); so does --summary
+#                 with a trace of CL3 alone (the other cores then keep the fast loop), whose lines are
+#                 the CL3 lines of the whole trace.
 #   MODE=filters: --trace-core CL3 --trace-symbol dbg_kernel --trace-cycles A:B gives only CL3 lines
 #                 in dbg_kernel with cycles in [A, B), and some.
 function(run_sim out_var)
@@ -42,7 +44,18 @@ elseif(MODE STREQUAL "cycles")
   if(NOT a OR NOT a STREQUAL b OR size LESS 100000)
     message(FATAL_ERROR "tracing changed the simulation (trace ${size} bytes)\nwithout:\n${a}\nwith:\n${b}")
   endif()
-  message(STATUS "same counts with a ${size}-byte trace: ${a}")
+  run_sim(one --summary --trace ${OUT}.cl3 --trace-core CL3)
+  simulated_lines("${one}" c)
+  if(NOT a STREQUAL c)
+    message(FATAL_ERROR "a trace of CL3 alone changed the simulation\nwithout:\n${a}\nwith:\n${c}")
+  endif()
+  file(STRINGS ${OUT} whole REGEX "^ *[0-9]+ CL3 ")
+  file(STRINGS ${OUT}.cl3 alone)
+  list(LENGTH alone n_alone)
+  if(n_alone LESS 50 OR NOT whole STREQUAL alone)
+    message(FATAL_ERROR "the trace of CL3 alone (${n_alone} lines) is not the CL3 lines of the whole trace")
+  endif()
+  message(STATUS "same counts with a ${size}-byte trace and with CL3's alone (${n_alone} lines): ${a}")
 elseif(MODE STREQUAL "filters")
   # The window: the first half of CL3's time in dbg_kernel, found from an unwindowed trace.
   run_sim(out --trace ${OUT} --trace-core CL3 --trace-symbol dbg_kernel)
