@@ -233,7 +233,9 @@ bool Cluster::resume_interrupted(uint64_t until) {
   const Resume r = resume_;
   resume_.kind = Resume::kNone;
   if (r.kind != Resume::kNone && r.core_goes_on) {
-    run_alone<false>(r.core, until, r.limit);  // the interrupted lone run goes on
+    // The interrupted lone run goes on (up to the pause, if it is a lone round's: a group's member
+    // runs to its next access, which the group's commit order needs).
+    run_alone<false>(r.core, r.kind == Resume::kLone ? std::min(until, pause_at_) : until, r.limit);
     if (stop_) {
       if (debug_stop_ && !plain_stop_) {
         resume_ = r;
@@ -241,6 +243,7 @@ bool Cluster::resume_interrupted(uint64_t until) {
       }
       return false;
     }
+    if (r.kind == Resume::kLone && paused_in_lone_run(r.core, until, r.limit)) return false;
   }
   if (r.kind == Resume::kGroup) {
     cal_.remove_each(r.members);  // (commit_group files them again)
@@ -302,7 +305,8 @@ bool Cluster::resume_interrupted(uint64_t until) {
 // The uncommon round: cores not at an access (at or after `until`), cores far ahead, a DMA transfer
 // or an FC request. The DMA is one more requester: its next beat (or transfer end) is at r.dma_at;
 // the FC's request (cluster/tcdm_port.hpp), if one is waiting, at r.ext_at. Settles what happens
-// before the cores' earliest access, or makes those requesters part of its round (kRound).
+// before the cores' earliest access, or makes those requesters part of its round (kRound); kPause
+// when the earliest of them is at or after the pause (set_pause).
 [[gnu::always_inline]] inline Cluster::Outcome Cluster::other_requesters(Round& r, uint64_t until) {
   const unsigned n = cores();
   const bool any = cal_.members != 0 || need_ != 0;
@@ -314,10 +318,12 @@ bool Cluster::resume_interrupted(uint64_t until) {
     now_ = until;
     return Outcome::kEnd;
   }
+  if (std::min({r.first, r.dma_at, r.ext_at}) >= pause_at_) return Outcome::kPause;
   if (r.dma_at < std::min(r.first, r.ext_at)) {
     // No core reaches a bank before `first`: the DMA runs alone until then (or until a transfer
     // ends, whose event may wake a core).
-    now_ = dma_.run_alone(std::max(now_, r.dma_at), std::min({r.first, until, r.ext_at}));
+    // (A pause due before then ends the DMA's run there too: its beats move one by one.)
+    now_ = dma_.run_alone(std::max(now_, r.dma_at), std::min({r.first, until, r.ext_at, pause_at_}));
     return Outcome::kNext;
   }
   if (r.ext_at < r.first) {
@@ -336,11 +342,13 @@ bool Cluster::resume_interrupted(uint64_t until) {
 // 3a. One core alone is earliest: no other access can meet its accesses in a bank until cycle
 // r.second, so it runs on, accesses included, until its next access at or after r.second (or until
 // someone is woken, which may bring an earlier access). False when stopped.
-[[gnu::always_inline]] inline bool Cluster::lone_round(const Round& r, uint64_t until) {
+[[gnu::always_inline]] inline bool Cluster::lone_round(const Round& r, uint64_t until, uint64_t stop_at) {
   const unsigned c = static_cast<unsigned>(std::countr_zero(r.tied));
-  run_alone<true>(c, until, r.second);
+  // A pause before r.second ends the run there as well (pause_at_ > r.first here); the run goes on
+  // as the interrupted lone run of a debug stop does when run_until is called again.
+  run_alone<true>(c, stop_at, r.second);
   if (!stop_) [[likely]]
-    return true;
+    return stop_at == until || !paused_in_lone_run(c, until, r.second);
   if (debug_stop_ && !plain_stop_) {
     resume_.kind = Resume::kLone;
     resume_.core = c;
@@ -348,6 +356,20 @@ bool Cluster::resume_interrupted(uint64_t until) {
     resume_.core_goes_on = debug_resumable_;
   }
   return false;
+}
+
+// After a lone run bounded by the pause (lone_round, resume_interrupted): whether it stopped there,
+// and not for another reason (a core it woke, a stop, a sleep, its access at or after `limit`).
+// Then run_until returns, and goes on with that run when called again (resume_).
+bool Cluster::paused_in_lone_run(unsigned c, uint64_t until, uint64_t limit) {
+  if (pause_at_ >= until) return false;
+  const sim::Core& core = *core_ptrs_[c];
+  if (core.state() != sim::CoreState::kRunning || (at_access_ & (1u << c)) || core.cycle() < pause_at_ ||
+      core.stop_requested())
+    return false;
+  resume_ = Resume{Resume::kLone, c, 0, 0, limit, true};
+  paused_ = true;
+  return true;
 }
 
 // 3b, phase 1: the L1 requests of the round's cores (each core's bank in bank_of_core_). Returns
@@ -432,6 +454,8 @@ uint64_t Cluster::run_until(uint64_t until) {
   if (functional_) [[unlikely]]
     return run_functional(until);
   begin_run();
+  paused_ = false;
+  const uint64_t stop_at = std::min(until, pause_at_);  // the common round's one test: the end or the pause
   if (!resume_interrupted(until)) return now_;
   while (!stop_) {
     if (!run_waiting_cores(until)) return now_;
@@ -440,8 +464,12 @@ uint64_t Cluster::run_until(uint64_t until) {
     const bool cores_only = (need_ | cal_.far) == 0 && !ext_.pending && !dma_.busy();
     Round r = cal_.earliest(now_);
     if (cores_only) [[likely]] {
-      if (r.first >= until) {  // (first is UINT64_MAX when the calendar is empty: nothing to advance)
-        if (cal_.members != 0) now_ = until;
+      if (r.first >= stop_at) [[unlikely]] {
+        if (r.first < until) {  // the pause
+          paused_ = true;
+          return now_;
+        }
+        if (cal_.members != 0) now_ = until;  // (first is UINT64_MAX when the calendar is empty)
         break;
       }
     } else {
@@ -449,6 +477,10 @@ uint64_t Cluster::run_until(uint64_t until) {
       if (o == Outcome::kEnd) break;
       if (o == Outcome::kReturn) return now_;
       if (o == Outcome::kNext) continue;
+      if (o == Outcome::kPause) {
+        paused_ = true;
+        return now_;
+      }
     }
     now_ = r.first;
     // The cores of `first` leave the calendar; their runs (or stalls) file them again.
@@ -457,7 +489,7 @@ uint64_t Cluster::run_until(uint64_t until) {
     else
       cal_.remove_each(r.tied);
     if ((r.tied & (r.tied - 1)) == 0 && r.dma_at != r.first && r.ext_at != r.first) {
-      if (!lone_round(r, until)) return now_;
+      if (!lone_round(r, until, stop_at)) return now_;
       continue;
     }
     if (!group_round(r, cores_only, until)) return now_;

@@ -105,6 +105,11 @@ class Cluster {
   uint64_t powered_since() const { return powered_since_; }
   /// Runs until cycle `until` or until stop() is called. Returns the cycle reached.
   uint64_t run_until(uint64_t until);
+  /// A pause: run_until returns (paused() true) in front of its first round at or after `cycle`,
+  /// between two rounds, so that calling it again with the same `until` goes on exactly. UINT64_MAX:
+  /// none. For the power waveform's samples (Gap8Soc::set_sampler).
+  void set_pause(uint64_t cycle) { pause_at_ = cycle; }
+  bool paused() const { return paused_; }
   /// The functional mode (cluster/functional.cpp): no interconnect, no cycle-ordered accesses; each
   /// running core runs alone up to its next sleep or a quantum, and the DMA moves a transfer's data
   /// when it is queued. Called once, before the program runs; run_until then schedules that way.
@@ -188,14 +193,15 @@ class Cluster {
     uint64_t dma_at = UINT64_MAX;  ///< the DMA's next beat or transfer end, if it is busy
     uint64_t ext_at = UINT64_MAX;  ///< the FC's request, if one waits
   };
-  /// What the uncommon round settles: the run ends, run_until returns, the next round, or this
-  /// round goes on with the DMA and the FC in it.
-  enum class Outcome : uint8_t { kEnd, kReturn, kNext, kRound };
+  /// What the uncommon round settles: the run ends, run_until returns, the next round, this round
+  /// goes on with the DMA and the FC in it, or the run pauses (set_pause).
+  enum class Outcome : uint8_t { kEnd, kReturn, kNext, kRound, kPause };
   void begin_run();
   bool resume_interrupted(uint64_t until);
+  bool paused_in_lone_run(unsigned c, uint64_t until, uint64_t limit);
   bool run_waiting_cores(uint64_t until);
   Outcome other_requesters(Round& r, uint64_t until);
-  bool lone_round(const Round& r, uint64_t until);
+  bool lone_round(const Round& r, uint64_t until, uint64_t stop_at);
   uint32_t post_core_requests(uint32_t tied, uint32_t& shared_banks);
   bool group_round(const Round& r, bool cores_only, uint64_t until);
   bool arbitrated_round(const Round& r, uint32_t requested, uint32_t shared_banks, uint64_t until);
@@ -243,6 +249,8 @@ class Cluster {
   bool functional_ = false;
   bool stop_ = false;
   bool debug_stop_ = false;
+  uint64_t pause_at_ = UINT64_MAX;
+  bool paused_ = false;
   bool plain_stop_ = false;  ///< stop() was called during this run_until
   bool debug_resumable_ = false;
   // Where a debug stop interrupted run_until: a lone run (3a), or the commit of a group (3b: the

@@ -42,3 +42,11 @@ assert 20 < p['soc_mw'] < 40 and p['cluster_mw'] > 0.7 * p['soc_mw'], p
 assert abs(p['total_mw'] * p['time_s'] - p['energy_mj']['total']) < 1e-9 * p['total_mw'], p
 print('dronet power', p['soc_mw'], 'mW')
 " $<TARGET_FILE:gap8sim> ${GAP8SIM_WORKLOADS_DIR}/dronet/dronet.elf ${CMAKE_CURRENT_BINARY_DIR}/power_dronet.json)
+# A waveform changes no simulated result: the summaries with 1 us and 100 ns bins equal the one
+# without (programs whose cycles the sample times once moved: the FC's L1 accesses, mutexes, DMA).
+add_test(NAME power.same_cycles
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/power_same_cycles.py $<TARGET_FILE:gap8sim>
+          ${CMAKE_CURRENT_BINARY_DIR}/power_same_cycles ${GAP8SIM_WORKLOADS_DIR}/cluster/cl_contention.elf
+          ${GAP8SIM_WORKLOADS_DIR}/cluster/cl_mutex.elf ${GAP8SIM_WORKLOADS_DIR}/tests/sdk_boot.elf
+          ${GAP8SIM_WORKLOADS_DIR}/dma/dma_double_buffer.elf ${GAP8SIM_WORKLOADS_DIR}/bench/cl_dma.elf
+          ${GAP8SIM_WORKLOADS_DIR}/dronet/dronet.elf)

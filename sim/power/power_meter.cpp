@@ -20,16 +20,52 @@ PowerMeter::PowerMeter(soc::Gap8Soc& soc, PowerModel model, uint64_t bin_ps)
 
 void PowerMeter::attach() {
   start_ = last_ = end_ = Activity::read(soc_, 0);
-  if (bin_ps_ != 0) soc_.set_sampler(bin_ps_, [this](uint64_t t) { sample(t); });
+  if (bin_ps_ != 0)
+    soc_.set_sampler(bin_ps_, [this](uint64_t t, soc::Gap8Soc::SamplePart part) { sample(t, part); });
   next_ = soc_.region_device().listener();
   soc_.region_device().set_listener(this);
 }
 
-void PowerMeter::sample(uint64_t t_ps) {
-  Activity a = Activity::read(soc_, t_ps);
-  Energy e = model_.energy(a - last_);
+void PowerMeter::sample(uint64_t t_ps, soc::Gap8Soc::SamplePart part) {
+  using Part = soc::Gap8Soc::SamplePart;
+  if (part == Part::kAll) {
+    close_bin(t_ps);
+    return;
+  }
+  // Each domain gives its parts in time order, one per bin: a time not pending yet comes after all
+  // that are, and the pending times follow each other a bin apart (else found by a search).
+  Pending* p = nullptr;
+  if (!pending_.empty() && t_ps >= pending_.front().t_ps) {
+    const size_t k = static_cast<size_t>((t_ps - pending_.front().t_ps) / bin_ps_);
+    if (k < pending_.size() && pending_[k].t_ps == t_ps) {
+      p = &pending_[k];
+    } else {
+      auto it = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& q) { return q.t_ps == t_ps; });
+      if (it != pending_.end()) p = &*it;
+    }
+  }
+  if (p == nullptr) p = &pending_.emplace_back(Pending{t_ps, false, false, Activity{}});
+  bool& done = part == Part::kFc ? p->fc : p->cluster;
+  if (done) return;  // (each part is read once: the reads add up counters)
+  done = true;
+  if (part == Part::kFc)
+    p->a.read_fc_part(soc_);
+  else
+    p->a.read_cluster_part(soc_);
+}
+
+void PowerMeter::close_bin(uint64_t t_ps) {
+  Pending p{t_ps, false, false, Activity{}};
+  while (!pending_.empty() && pending_.front().t_ps <= t_ps) {  // (earlier ones: never, bins close in order)
+    if (pending_.front().t_ps == t_ps) p = pending_.front();
+    pending_.pop_front();
+  }
+  if (!p.fc) p.a.read_fc_part(soc_);
+  if (!p.cluster) p.a.read_cluster_part(soc_);
+  p.a.read_time_part(soc_, t_ps);
+  Energy e = model_.energy(p.a - last_);
   bins_.push_back({last_.t_ps, t_ps, e.domain});
-  last_ = a;
+  last_ = p.a;
 }
 
 uint64_t PowerMeter::end_time_ps() {
@@ -38,7 +74,7 @@ uint64_t PowerMeter::end_time_ps() {
 
 void PowerMeter::finish() {
   uint64_t t = end_time_ps();
-  if (bin_ps_ != 0 && t > last_.t_ps) sample(t);
+  if (bin_ps_ != 0 && t > last_.t_ps) close_bin(t);
   end_ = Activity::read(soc_, std::max(t, last_.t_ps));
   for (auto& [core, stack] : stacks_)
     for (const Open& o : stack)

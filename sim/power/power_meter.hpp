@@ -2,24 +2,24 @@
 // boundary (Gap8Soc::set_sampler) and at every region marker, and turns the differences into
 // energy with the PowerModel.
 //
-// Resolution, honestly: a bin's counters are read when every running clock domain has reached the
-// bin's end; each domain stops within one instruction (a few cycles) of it. A region's counters are
-// read at the marking core's time; the other clock domain is then within one sync quantum (1 us) of
-// it, as for the profiler's regions. Energy is exact in total: bins and the run's total are
-// differences of the same counters.
+// Resolution, honestly: a bin's counters are read on the way, without changing the domains' run
+// targets (Gap8Soc::set_sampler), so the simulation is the one without a waveform: the FC's when
+// it reaches the bin's end (within one instruction), the cluster's in front of its scheduler's
+// first round at or after it (each core then stands at its next data access, a few tens of cycles
+// at most past it). A region's counters are read at the marking core's time; the other clock
+// domain is then within one sync quantum (1 us) of it, as for the profiler's regions. Energy is
+// exact in total: bins and the run's total are differences of the same counters.
 #pragma once
 
 #include <array>
+#include <deque>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "sim/power/power_model.hpp"
 #include "sim/profile/region_device.hpp"
-
-namespace gap8::soc {
-class Gap8Soc;
-}
+#include "sim/soc/gap8_soc.hpp"
 
 namespace gap8::power {
 
@@ -98,7 +98,11 @@ class PowerMeter final : public profile::RegionListener {
   void region_end(int core_index, const std::string& name) override;
 
  private:
-  void sample(uint64_t t_ps);
+  /// A sample time's part (Gap8Soc::set_sampler): the FC's and the cluster's counters as each
+  /// domain passes it; the whole sample, its bin, once both have.
+  void sample(uint64_t t_ps, soc::Gap8Soc::SamplePart part);
+  /// The bin from the last sample to t_ps, its parts read now where not read before.
+  void close_bin(uint64_t t_ps);
   uint64_t core_time_ps(int core_index);
   uint64_t end_time_ps();
 
@@ -107,6 +111,12 @@ class PowerMeter final : public profile::RegionListener {
   uint64_t bin_ps_;
   Activity start_, end_, last_;
   std::vector<Bin> bins_;
+  struct Pending {  ///< a sample time some domain has passed, with the parts read so far
+    uint64_t t_ps;
+    bool fc = false, cluster = false;
+    Activity a;
+  };
+  std::deque<Pending> pending_;  ///< in time order
   struct Open {
     std::string name;
     size_t region;

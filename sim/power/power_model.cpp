@@ -15,35 +15,47 @@ void add_core(const sim::CoreStats& s, uint64_t& insns, uint64_t& macs, uint64_t
 }
 }  // namespace
 
+void Activity::read_fc_part(soc::Gap8Soc& soc) {
+  const sim::CoreStats& fs = soc.fc().stats();
+  add_core(fs, fc_insns, fc_macs, fc_stalls);
+  const uint64_t fc_l2 = soc.l2_accesses_fc(), fc_ldst = fs.loads + fs.stores;
+  l2_accesses += fc_l2;
+  fc_tcdm = fc_ldst > fc_l2 ? fc_ldst - fc_l2 : 0;  // FC TCDM (and peripheral) accesses
+  fc_refills = soc.fc_icache_stats().misses;
+}
+
+void Activity::read_cluster_part(soc::Gap8Soc& soc) {
+  cluster::Cluster& cl = soc.cluster();
+  l2_accesses += soc.l2_accesses_cluster();
+  for (unsigned c = 0; c < cl.cores(); ++c) {
+    add_core(cl.core(c).stats(), cl_insns, cl_macs, cl_stalls);
+    for (unsigned b = 0; b < cluster::TcdmInterconnect::kBanks; ++b) tcdm_accesses += cl.bank_accesses(c, b);
+  }
+  cl_refills = cl.icache().stats().misses;
+  dma_bytes = cl.dma().stats().bytes_moved;
+}
+
+void Activity::read_time_part(soc::Gap8Soc& soc, uint64_t t) {
+  t_ps = t;
+  dma::Udma::Stats u = soc.udma().activity(t);
+  udma_bytes = u.hyperram_bytes + u.hyperflash_bytes + u.other_bytes;
+  hyperram_bytes = u.hyperram_bytes;
+  hyperram_busy_ps = u.hyperram_busy_ps;
+  hyperflash_bytes = u.hyperflash_bytes;
+  soc_clocks = soc.fc_clock().energy_cycles(t);
+  const uint64_t since = soc.cluster().powered_since();
+  if (since != UINT64_MAX) {
+    const uint64_t on_ps = soc.cl_clock().ps(since);
+    cl_on_ps = t > on_ps ? t - on_ps : 0;
+    if (t > on_ps) cl_clocks = soc.cl_clock().energy_cycles(t) - soc.cl_clock().energy_cycles(on_ps);
+  }
+}
+
 Activity Activity::read(soc::Gap8Soc& soc, uint64_t t_ps) {
   Activity a;
-  a.t_ps = t_ps;
-  const sim::CoreStats& fs = soc.fc().stats();
-  add_core(fs, a.fc_insns, a.fc_macs, a.fc_stalls);
-  a.l2_accesses = soc.l2_accesses_fc() + soc.l2_accesses_cluster();
-  uint64_t fc_ldst = fs.loads + fs.stores, fc_l2 = soc.l2_accesses_fc();
-  a.fc_tcdm = fc_ldst > fc_l2 ? fc_ldst - fc_l2 : 0;  // FC TCDM (and peripheral) accesses
-  a.fc_refills = soc.fc_icache_stats().misses;
-  dma::Udma::Stats u = soc.udma().activity(t_ps);
-  a.udma_bytes = u.hyperram_bytes + u.hyperflash_bytes + u.other_bytes;
-  a.hyperram_bytes = u.hyperram_bytes;
-  a.hyperram_busy_ps = u.hyperram_busy_ps;
-  a.hyperflash_bytes = u.hyperflash_bytes;
-  a.soc_clocks = soc.fc_clock().energy_cycles(t_ps);
-
-  cluster::Cluster& cl = soc.cluster();
-  uint64_t since = cl.powered_since();
-  if (since != UINT64_MAX) {
-    uint64_t on_ps = soc.cl_clock().ps(since);
-    a.cl_on_ps = t_ps > on_ps ? t_ps - on_ps : 0;
-    if (t_ps > on_ps) a.cl_clocks = soc.cl_clock().energy_cycles(t_ps) - soc.cl_clock().energy_cycles(on_ps);
-  }
-  for (unsigned c = 0; c < cl.cores(); ++c) {
-    add_core(cl.core(c).stats(), a.cl_insns, a.cl_macs, a.cl_stalls);
-    for (unsigned b = 0; b < cluster::TcdmInterconnect::kBanks; ++b) a.tcdm_accesses += cl.bank_accesses(c, b);
-  }
-  a.cl_refills = cl.icache().stats().misses;
-  a.dma_bytes = cl.dma().stats().bytes_moved;
+  a.read_fc_part(soc);
+  a.read_cluster_part(soc);
+  a.read_time_part(soc, t_ps);
   return a;
 }
 

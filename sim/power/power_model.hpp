@@ -49,6 +49,12 @@ struct Activity {
 
   /// Reads the counters of soc at time t_ps (the run loop's sample time or the end of the run).
   static Activity read(soc::Gap8Soc& soc, uint64_t t_ps);
+  /// read() in three parts, each read once into an Activity that starts empty: the counters the
+  /// FC's runs move, those the cluster's runs move (each read when its domain passes a sample time,
+  /// Gap8Soc::set_sampler), and those that follow from the time itself (the clocks, the micro-DMA).
+  void read_fc_part(soc::Gap8Soc& soc);
+  void read_cluster_part(soc::Gap8Soc& soc);
+  void read_time_part(soc::Gap8Soc& soc, uint64_t t_ps);
   Activity operator-(const Activity& o) const;
 };
 

@@ -407,10 +407,10 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
   // A domain interrupted by the debugger first finishes the run it was given.
   if (resume_ == Resume::kFc) {
     resume_ = Resume::kNone;
-    fc.run(resume_target_);
+    run_fc(resume_target_);
   } else if (resume_ == Resume::kCluster) {
     resume_ = Resume::kNone;
-    cl.run_until(resume_target_);
+    run_cluster(resume_target_);
     if (break_ && !cl.plain_stopped()) resume_ = Resume::kCluster;
   }
   while (!exited_) {
@@ -423,7 +423,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
       // The FC waits for its L1 access to be arbitrated: the cluster runs through that cycle
       // (and the ones after it, while the request loses), then the FC replays the access.
       resume_target_ = cl.external_cycle() + 1;
-      cl.run_until(resume_target_);
+      run_cluster(resume_target_);
       if (break_ && !cl.plain_stopped()) resume_ = Resume::kCluster;
       continue;
     }
@@ -447,7 +447,9 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     uint64_t t_cl = cl_active ? std::max(cl_ps(), cl_clock_.ps(cl_next)) : UINT64_MAX;
     if (sampler_) {
       for (uint64_t t = std::min({t_fc, t_cl, t_ev, limit_ps}); next_sample_ps_ <= t; next_sample_ps_ += sample_period_ps_)
-        sampler_(next_sample_ps_);
+        sampler_(next_sample_ps_, SamplePart::kAll);
+      fc_sample_ps_ = std::max(fc_sample_ps_, next_sample_ps_);
+      cl_sample_ps_ = std::max(cl_sample_ps_, next_sample_ps_);
     }
     if (std::min({t_fc, t_cl, t_ev}) >= limit_ps) {
       limit = true;
@@ -461,23 +463,71 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
     if (fc_active && (!cl_active || t_fc <= t_cl)) {
       uint64_t target = cl_active ? std::min(limit_ps, std::max(t_fc, t_cl) + q) : limit_ps;
       target = std::min(target, t_ev);
-      if (sampler_) target = std::min(target, next_sample_ps_);
       resume_target_ = fc_clock_.cycles_ceil(target);
-      fc.run(resume_target_);
+      run_fc(resume_target_);
     } else {
       // The cluster never runs ahead of a running FC (here t_fc > t_cl), so that the FC's accesses
       // to L1 find the cluster behind them and can be arbitrated in their cycle (tcdm_port.hpp).
       uint64_t target = fc_active ? std::min(limit_ps, t_fc) : limit_ps;
       target = std::min(target, t_ev);
-      if (sampler_) target = std::min(target, next_sample_ps_);
       resume_target_ = cl_clock_.cycles_ceil(target);
-      cl.run_until(resume_target_);
+      run_cluster(resume_target_);
       if (break_ && !cl.plain_stopped()) resume_ = Resume::kCluster;
     }
   }
   // A run that reached the limit simulated up to it, also when every core sleeps then and the next
   // event lies beyond it (the domains' clocks stand at their last activity).
   return limit ? result(StopReason::kCycleLimit, limit_ps) : result(StopReason::kExit);
+}
+
+// A domain has passed sample time `t` (its part is due: *next is t). When the other domain does
+// not run (it sleeps, or has nothing to do) it cannot run before this domain's run ends: its
+// counters stand, and the whole sample is taken now, unless an earlier one still waits for it.
+void Gap8Soc::sample_passed(uint64_t& next, SamplePart part, bool other_idle) {
+  const uint64_t t = next;
+  next += sample_period_ps_;
+  if (other_idle && t == next_sample_ps_) {
+    sampler_(t, SamplePart::kAll);
+    next_sample_ps_ = fc_sample_ps_ = cl_sample_ps_ = t + sample_period_ps_;
+    return;
+  }
+  sampler_(t, part);
+}
+
+// The FC's run to `until` in pieces, one to each sample time on the way: the FC alone runs, so the
+// pieces execute what one run would. A piece that ends for another reason than its end (a stop, a
+// sleep, an access that waits for the cluster) ends the run there, as one run would have.
+void Gap8Soc::run_fc(uint64_t until) {
+  sim::Core& fc = *fc_;
+  // (Cluster activity during the FC's run stops the run: on_activity.)
+  const bool cluster_idle = cluster_->next_ready() == UINT64_MAX;
+  while (sampler_ && fc_sample_ps_ <= fc_clock_.ps(until)) {
+    const uint64_t at = fc_clock_.cycles_ceil(fc_sample_ps_);
+    if (at > fc.cycle()) {
+      fc.run(at);
+      if (fc.state() != sim::CoreState::kRunning || fc.cycle() < at || fc.stop_requested() ||
+          cluster_->external_pending())
+        return;
+    }
+    sample_passed(fc_sample_ps_, SamplePart::kFc, cluster_idle);
+  }
+  fc.run(until);
+}
+
+// The cluster's run to `until`, paused at its first round at or after each sample time on the way
+// (a pause between rounds, from which run_until goes on as if it had not returned).
+void Gap8Soc::run_cluster(uint64_t until) {
+  cluster::Cluster& cl = *cluster_;
+  // (The FC's wake-up during the cluster's run stops the run: the FC's wake hook.)
+  const bool fc_idle = fc_->state() != sim::CoreState::kRunning;
+  for (;;) {
+    const bool sampling = sampler_ && cl_sample_ps_ <= cl_clock_.ps(until);
+    cl.set_pause(sampling ? cl_clock_.cycles_ceil(cl_sample_ps_) : UINT64_MAX);
+    cl.run_until(until);
+    if (!cl.paused()) break;
+    sample_passed(cl_sample_ps_, SamplePart::kCluster, fc_idle);
+  }
+  cl.set_pause(UINT64_MAX);
 }
 
 RunResult Gap8Soc::result(StopReason reason, uint64_t end_ps) {

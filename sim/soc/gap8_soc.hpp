@@ -182,12 +182,17 @@ class Gap8Soc {
   /// Data accesses to L2 by the FC and by the cluster cores (DMA traffic is in the engines' stats).
   uint64_t l2_accesses_fc() const;
   uint64_t l2_accesses_cluster() const;
-  /// Calls f(t) each time every running clock domain has reached t = k * period_ps (k = 1, 2, ...),
-  /// for the power waveform (sim/power/). While a sampler is set, run chunks also end at those
-  /// times, so each domain's counters are read within one instruction of t. 0 / empty: none.
-  void set_sampler(uint64_t period_ps, std::function<void(uint64_t)> f) {
+  /// For the power waveform (sim/power/), at the times t = k * period_ps (k = 1, 2, ...): f(t,
+  /// kFc) when the FC's run passes t (the FC stops there, within one instruction, and goes on to
+  /// the target it was given), f(t, kCluster) when the cluster's scheduler reaches its first round
+  /// at or after t (each core then stands at its next data access, at or past t), and f(t, kAll)
+  /// once every running domain has passed t; a part not given by then belongs to a domain that has
+  /// not run since t. The runs' targets are those of a run without a sampler, so the simulated
+  /// results do not depend on it. 0 / empty: none.
+  enum class SamplePart : uint8_t { kFc, kCluster, kAll };
+  void set_sampler(uint64_t period_ps, std::function<void(uint64_t, SamplePart)> f) {
     sample_period_ps_ = period_ps;
-    next_sample_ps_ = period_ps;
+    next_sample_ps_ = fc_sample_ps_ = cl_sample_ps_ = period_ps;
     sampler_ = std::move(f);
   }
   /// The debugger (sim/debug/gdb_server.hpp). With debug halts on, an ebreak ends run() with
@@ -269,7 +274,12 @@ class Gap8Soc {
   uint32_t exit_status_ = 0;
   std::array<uint64_t, 16> l2_counts_fc_{}, l2_counts_cl_{};  ///< per-window access counters of L2
   uint64_t sample_period_ps_ = 0, next_sample_ps_ = 0;
-  std::function<void(uint64_t)> sampler_;
+  uint64_t fc_sample_ps_ = 0, cl_sample_ps_ = 0;  ///< the next time whose part the FC, the cluster gives
+  std::function<void(uint64_t, SamplePart)> sampler_;
+  /// The FC's run to `until` (FC cycles), and the cluster's, stopping at the sample times on the way.
+  void run_fc(uint64_t until);
+  void run_cluster(uint64_t until);
+  void sample_passed(uint64_t& next, SamplePart part, bool other_idle);
   // The debugger's stop (debug_break) and what the interrupted run must resume.
   enum class Resume : uint8_t { kNone, kFc, kCluster };
   bool debug_halts_ = false;
