@@ -90,7 +90,10 @@ bool Tracer::may_trace(const Core& core) const {
 
 bool Tracer::wanted(const Core& core, uint32_t pc, uint64_t start) const {
   if (start < filter_.cycle_lo || start >= filter_.cycle_hi) return false;
-  if (!may_trace(core)) return false;
+  // (may_trace's test, spelled out: called, it costs the traced loop 4% on the frame)
+  if (!filter_.cores.empty() &&
+      std::find(filter_.cores.begin(), filter_.cores.end(), core.name()) == filter_.cores.end())
+    return false;
   if (filter_.pcs.empty()) return true;
   for (const TraceFilter::Range& r : filter_.pcs)
     if (pc >= r.lo && pc < r.hi) return true;
