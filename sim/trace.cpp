@@ -83,17 +83,11 @@ std::string TraceFilter::set_cycles(const std::string& range) {
 Tracer::Tracer(std::FILE* out, const SymbolTable* symbols, TraceFilter filter)
     : out_(out), symbols_(symbols), filter_(std::move(filter)) {}
 
-bool Tracer::may_trace(const Core& core) const {
-  return filter_.cores.empty() ||
-         std::find(filter_.cores.begin(), filter_.cores.end(), core.name()) != filter_.cores.end();
-}
+bool Tracer::may_trace(const Core& core) const { return filter_.admits_core(core.name()); }
 
 bool Tracer::wanted(const Core& core, uint32_t pc, uint64_t start) const {
   if (start < filter_.cycle_lo || start >= filter_.cycle_hi) return false;
-  // (may_trace's test, spelled out: called, it costs the traced loop 4% on the frame)
-  if (!filter_.cores.empty() &&
-      std::find(filter_.cores.begin(), filter_.cores.end(), core.name()) == filter_.cores.end())
-    return false;
+  if (!filter_.admits_core(core.name())) return false;
   if (filter_.pcs.empty()) return true;
   for (const TraceFilter::Range& r : filter_.pcs)
     if (pc >= r.lo && pc < r.hi) return true;

@@ -12,6 +12,7 @@
 // traced run and an untraced run take the same simulated cycles (ctest trace.cycles_unchanged).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -42,6 +43,10 @@ struct TraceFilter {
   std::string add_pc_range(const std::string& range);
   std::string add_symbol(const std::string& name, const SymbolTable& symbols);
   std::string set_cycles(const std::string& range);
+  /// Whether a core of this name may have instructions traced (its name alone).
+  bool admits_core(const std::string& name) const {
+    return cores.empty() || std::find(cores.begin(), cores.end(), name) != cores.end();
+  }
 };
 
 class Tracer final : public RetireObserver {

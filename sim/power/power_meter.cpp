@@ -32,19 +32,10 @@ void PowerMeter::sample(uint64_t t_ps, soc::Gap8Soc::SamplePart part) {
     close_bin(t_ps);
     return;
   }
-  // Each domain gives its parts in time order, one per bin: a time not pending yet comes after all
-  // that are, and the pending times follow each other a bin apart (else found by a search).
-  Pending* p = nullptr;
-  if (!pending_.empty() && t_ps >= pending_.front().t_ps) {
-    const size_t k = static_cast<size_t>((t_ps - pending_.front().t_ps) / bin_ps_);
-    if (k < pending_.size() && pending_[k].t_ps == t_ps) {
-      p = &pending_[k];
-    } else {
-      auto it = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& q) { return q.t_ps == t_ps; });
-      if (it != pending_.end()) p = &*it;
-    }
-  }
-  if (p == nullptr) p = &pending_.emplace_back(Pending{t_ps, false, false, Activity{}});
+  // Each domain gives its parts in time order: a time not pending yet comes after all that are.
+  // (At most the bins of the FC's lead over the cluster, one sync quantum, are pending.)
+  auto it = std::find_if(pending_.begin(), pending_.end(), [&](const Pending& q) { return q.t_ps == t_ps; });
+  Pending* p = it != pending_.end() ? &*it : &pending_.emplace_back(Pending{t_ps, false, false, Activity{}});
   bool& done = part == Part::kFc ? p->fc : p->cluster;
   if (done) return;  // (each part is read once: the reads add up counters)
   done = true;

@@ -80,7 +80,7 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
   soc.region_device().set_listener(this);
   if (options_.timeline) {
     for (size_t i = 0; i < cores_.size(); ++i)
-      hooked_core(i).set_sleep_hook([this, i](uint64_t from, uint64_t to) {
+      cores_[i]->set_sleep_hook([this, i](uint64_t from, uint64_t to) {
         sleep_event(static_cast<int>(i), from, to);
         tracks_[i].last_sleep += to - from;
       });
@@ -111,13 +111,9 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
 Profiler::~Profiler() {
   soc_.region_device().set_listener(nullptr);
   if (options_.timeline)
-    for (size_t i = 0; i < cores_.size(); ++i) hooked_core(i).set_sleep_hook({});
+    for (sim::Core* c : cores_) c->set_sleep_hook({});
   soc_.cluster().dma().set_transfer_observer(nullptr);
   soc_.udma().set_transfer_observer(nullptr);
-}
-
-sim::Core& Profiler::hooked_core(size_t i) const {
-  return i == 0 ? soc_.fc() : soc_.cluster().core(static_cast<unsigned>(i - 1));
 }
 
 uint64_t Profiler::now_ps(int core_index) const {
@@ -216,7 +212,6 @@ void Profiler::dma_transfer(unsigned engine, uint64_t start_ps, uint64_t end_ps,
 // ---- Per-instruction observation (traced loop only) ----------------------------------------------
 
 const sim::Symbol* Profiler::function_at(CoreTrack& t, uint32_t pc) {
-  if (pc - t.lo < t.hi - t.lo) return t.cur;
   const sim::Symbol* s = symbols_.find(pc);
   t.cur = s;
   t.cur_counters = &t.fns[s];

@@ -201,12 +201,12 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
     }
     return *last_track_;
   }
-  /// Core i of cores_ as the SoC holds it (to install its sleep hook).
-  sim::Core& hooked_core(size_t i) const;
   uint64_t now_ps(int core_index) const;
   std::vector<Breakdown> snapshot(uint64_t t_ps) const;
   DmaBytes dma_now() const { return dma_counters_ ? dma_counters_() : DmaBytes{}; }
   void close(int core_index, uint64_t t_ps);
+  /// The function pc lies in, for a pc outside t's current range [lo, hi): t.cur, its counters
+  /// and range follow it.
   const sim::Symbol* function_at(CoreTrack& t, uint32_t pc);
   void enter(CoreTrack& t, const sim::Symbol* fn, uint64_t now, bool tail = false, bool trap = false);
   void leave_trap(CoreTrack& t, uint64_t now);
@@ -217,7 +217,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   soc::Gap8Soc& soc_;
   ProfilerOptions options_;
   const sim::SymbolTable& symbols_;
-  std::vector<const sim::Core*> cores_;
+  std::vector<sim::Core*> cores_;  ///< FC, CL0..CL7 (the profiler installs their sleep hooks)
   std::vector<CoreInfo> info_;
   std::vector<std::vector<Open>> stacks_;
   std::vector<RegionStats> regions_;
