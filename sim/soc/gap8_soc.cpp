@@ -450,6 +450,10 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
         sampler_(next_sample_ps_, SamplePart::kAll);
       fc_sample_ps_ = std::max(fc_sample_ps_, next_sample_ps_);
       cl_sample_ps_ = std::max(cl_sample_ps_, next_sample_ps_);
+      if (sample_pause_) {  // (between two domains' runs: nothing to resume)
+        sample_pause_ = false;
+        return stopped;
+      }
     }
     if (std::min({t_fc, t_cl, t_ev}) >= limit_ps) {
       limit = true;
@@ -510,6 +514,13 @@ void Gap8Soc::run_fc(uint64_t until) {
         return;
     }
     sample_passed(fc_sample_ps_, SamplePart::kFc, cluster_idle);
+    if (sample_pause_) [[unlikely]] {  // run() returns; the next one goes on with this run (Resume::kFc)
+      sample_pause_ = false;
+      break_ = true;
+      break_core_ = &fc;
+      break_resumes_ = true;
+      return;
+    }
   }
   fc.run(until);
 }
@@ -526,6 +537,12 @@ void Gap8Soc::run_cluster(uint64_t until) {
     cl.run_until(until);
     if (!cl.paused()) break;
     sample_passed(cl_sample_ps_, SamplePart::kCluster, fc_idle);
+    if (sample_pause_) [[unlikely]] {  // run() returns; the next one goes on with this run (Resume::kCluster)
+      sample_pause_ = false;
+      break_ = true;
+      break_core_ = nullptr;
+      return;
+    }
   }
   cl.set_pause(UINT64_MAX);
 }

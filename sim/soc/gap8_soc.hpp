@@ -195,6 +195,16 @@ class Gap8Soc {
     next_sample_ps_ = fc_sample_ps_ = cl_sample_ps_ = period_ps;
     sampler_ = std::move(f);
   }
+  /// set_sampler with the first sample the next multiple of period_ps after both domains' time now
+  /// (the debugger's polls while it runs the program without watching each instruction).
+  void set_sampler_from_now(uint64_t period_ps, std::function<void(uint64_t, SamplePart)> f) {
+    set_sampler(period_ps, std::move(f));
+    next_sample_ps_ = fc_sample_ps_ = cl_sample_ps_ = (std::max(fc_ps(), cl_ps()) / period_ps + 1) * period_ps;
+  }
+  bool sampling() const { return static_cast<bool>(sampler_); }
+  /// Called by the sampler: run() returns (StopReason::kBreak, break_core() nullptr) at the point
+  /// where the sample was taken, and the next run() goes on from there as if it had not returned.
+  void pause_at_sample() { sample_pause_ = true; }
   /// The debugger (sim/debug/gdb_server.hpp). With debug halts on, an ebreak ends run() with
   /// StopReason::kBreak instead of a fault. debug_break(core), called while `core` retires an
   /// instruction, makes run() return after that instruction at the next point where the scheduling
@@ -230,6 +240,7 @@ class Gap8Soc {
   void open_streams();
 
   void on_exit(uint32_t status);
+  bool sample_pause_ = false;  ///< pause_at_sample() was called
   uint64_t fc_ps() const { return fc_clock_.ps(fc_->cycle()); }
   uint64_t cl_ps() const { return cl_clock_.ps(cluster_->now()); }
   uint64_t now_ps(const memory::Initiator& who) const;

@@ -147,7 +147,9 @@ struct Counts {
   unsigned breaks = 0;
 };
 
-Counts run_program(const std::string& elf, uint64_t break_every) {
+// break_every: a debug stop every that many retired instructions; pause_ps: a pause at every
+// sample time of that period instead (the debugger's unwatched run, polled at sample times).
+Counts run_program(const std::string& elf, uint64_t break_every, uint64_t pause_ps = 0) {
   soc::SocConfig cfg;
   std::string out;
   cfg.stdout_sink = [&out](std::string_view s) { out.append(s); };
@@ -158,6 +160,7 @@ Counts run_program(const std::string& elf, uint64_t break_every) {
     b = std::make_unique<Breaker>(soc, break_every);
     soc.set_observer(b.get());
   }
+  if (pause_ps != 0) soc.set_sampler_from_now(pause_ps, [&soc](uint64_t, soc::Gap8Soc::SamplePart) { soc.pause_at_sample(); });
   Counts c;
   do {
     c.r = soc.run(100'000'000);
@@ -199,6 +202,21 @@ TEST_P(DebugBreakResumes, SameCyclesAsAPlainRun) {
     Counts stopped = run_program(elf, every);
     EXPECT_GT(stopped.breaks, plain.r.instructions / every / 16);  // cores stopped together count once
     expect_same(plain, stopped);
+  }
+}
+
+// The pauses of an unwatched run (Gap8Soc::pause_at_sample): at the FC's sample times, the
+// cluster's pauses between rounds and the SoC's loop, each run() going on from where the last one
+// returned.
+TEST_P(DebugBreakResumes, SamplePausesLeaveTheCyclesOfAPlainRun) {
+  std::string elf = std::string(GAP8SIM_WORKLOADS_DIR) + "/" + GetParam();
+  ASSERT_TRUE(std::filesystem::exists(elf)) << elf << " not built";
+  Counts plain = run_program(elf, 0);
+  for (uint64_t period_ps : {1'000'000ull, 7'300'000ull}) {
+    SCOPED_TRACE("a pause every " + std::to_string(period_ps) + " ps");
+    Counts paused = run_program(elf, 0, period_ps);
+    EXPECT_GT(paused.breaks, static_cast<unsigned>(plain.r.simulated_us * 1e6 / static_cast<double>(period_ps) / 2));
+    expect_same(plain, paused);
   }
 }
 
