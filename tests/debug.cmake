@@ -23,6 +23,9 @@ if(GDB_MULTIARCH)
   gap8sim_debug_test(interrupt --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/runaway.elf
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/interrupt.gdb --interrupt-after 0.5
     --sim-arg=--max-cycles --sim-arg=2000000000 --exit 76)
+  gap8sim_debug_test(interrupt_cluster --gdb ${GDB_MULTIARCH}
+    --elf ${GAP8SIM_WORKLOADS_DIR}/debug/dbg_long_cluster.elf
+    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/interrupt_cluster.gdb --interrupt-after 0.5 --same-cycles --exit 0)
   # GDB dies while the program runs: gap8sim notices, and the program runs on (here to its limit).
   # The kill is timed, so the run must outlast it: the limit is generous (the host-independent form
   # of this test is debug.connection_lost, below).

@@ -24,6 +24,8 @@ namespace {
 constexpr int kSigInt = 2, kSigIll = 4, kSigTrap = 5, kSigAbrt = 6, kSigSegv = 11, kSigXcpu = 24;
 /// How many retired instructions (of all cores) between two looks at the socket while running.
 constexpr uint32_t kPollInterval = 1u << 16;
+/// Between two looks at the socket while the program runs unwatched: 100 us of simulated time.
+constexpr uint64_t kPollPeriodPs = 100'000'000;
 
 std::string error_reply(int code) { return fmt::format("E{:02x}", code); }
 constexpr int kErrSyntax = 1, kErrNoThread = 2, kErrRefused = 3, kErrUnmapped = 0x14;
@@ -353,9 +355,31 @@ void GdbServer::resume(bool step) {
   stop_core_ = nullptr;
   stop_kind_ = StopKind::kNone;
   poll_countdown_ = kPollInterval;
+  // With nothing to check per instruction (no breakpoint, watchpoint or step, no other observer)
+  // the program runs in the fast loop, and Ctrl-C is polled at the SoC's sample times instead,
+  // where the run can stop and go on unchanged; a power waveform's sampler keeps the checked loop.
+  const bool unwatched = !armed_ && next_ == nullptr && !soc_.sampling();
+  if (unwatched) {
+    for (sim::Core* c : cores_) c->set_observer(nullptr);
+    soc_.set_sampler_from_now(kPollPeriodPs, [this](uint64_t, soc::Gap8Soc::SamplePart) {
+      poll_socket();
+      if (interrupt_) {
+        interrupt_ = false;
+        stop_kind_ = StopKind::kInterrupt;
+        soc_.pause_at_sample();
+      }
+    });
+  }
+  const auto watch_again = [&] {
+    if (!unwatched) return;
+    soc_.set_sampler(0, {});
+    for (sim::Core* c : cores_) c->set_observer(this);
+  };
   try {
     result_ = soc_.run(max_cycles_);
+    watch_again();
   } catch (const SimError& e) {
+    watch_again();
     // A guest fault: GDB is shown the message and a signal on the faulting core.
     fault_ = std::current_exception();
     std::string what = e.what();
