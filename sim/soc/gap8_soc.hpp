@@ -202,8 +202,9 @@ class Gap8Soc {
     next_sample_ps_ = fc_sample_ps_ = cl_sample_ps_ = (std::max(fc_ps(), cl_ps()) / period_ps + 1) * period_ps;
   }
   bool sampling() const { return static_cast<bool>(sampler_); }
-  /// Called by the sampler: run() returns (StopReason::kBreak, break_core() nullptr) at the point
-  /// where the sample was taken, and the next run() goes on from there as if it had not returned.
+  /// Called by the sampler: run() returns StopReason::kBreak at the point where the sample was
+  /// taken (break_core() the FC when it was the FC's part, else nullptr), and the next run() goes
+  /// on from there as if it had not returned.
   void pause_at_sample() { sample_pause_ = true; }
   /// The debugger (sim/debug/gdb_server.hpp). With debug halts on, an ebreak ends run() with
   /// StopReason::kBreak instead of a fault. debug_break(core), called while `core` retires an
@@ -240,7 +241,6 @@ class Gap8Soc {
   void open_streams();
 
   void on_exit(uint32_t status);
-  bool sample_pause_ = false;  ///< pause_at_sample() was called
   uint64_t fc_ps() const { return fc_clock_.ps(fc_->cycle()); }
   uint64_t cl_ps() const { return cl_clock_.ps(cluster_->now()); }
   uint64_t now_ps(const memory::Initiator& who) const;
@@ -287,6 +287,7 @@ class Gap8Soc {
   uint64_t sample_period_ps_ = 0, next_sample_ps_ = 0;
   uint64_t fc_sample_ps_ = 0, cl_sample_ps_ = 0;  ///< the next time whose part the FC, the cluster gives
   std::function<void(uint64_t, SamplePart)> sampler_;
+  bool sample_pause_ = false;  ///< pause_at_sample() was called
   /// The FC's run to `until` (FC cycles), and the cluster's, stopping at the sample times on the way.
   void run_fc(uint64_t until);
   void run_cluster(uint64_t until);
