@@ -450,10 +450,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
         sampler_(next_sample_ps_, SamplePart::kAll);
       fc_sample_ps_ = std::max(fc_sample_ps_, next_sample_ps_);
       cl_sample_ps_ = std::max(cl_sample_ps_, next_sample_ps_);
-      if (sample_pause_) {  // (between two domains' runs: nothing to resume)
-        sample_pause_ = false;
-        return stopped;
-      }
+      if (take_sample_pause(nullptr)) return stopped;  // (between two domains' runs: nothing to resume)
     }
     if (std::min({t_fc, t_cl, t_ev}) >= limit_ps) {
       limit = true;
@@ -482,6 +479,17 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles) {
   // A run that reached the limit simulated up to it, also when every core sleeps then and the next
   // event lies beyond it (the domains' clocks stand at their last activity).
   return limit ? result(StopReason::kCycleLimit, limit_ps) : result(StopReason::kExit);
+}
+
+// A pause the sampler asked for (pause_at_sample), taken here: run() returns kBreak, reporting
+// `core` (the FC, whose interrupted run then resumes as Resume::kFc; nullptr otherwise).
+bool Gap8Soc::take_sample_pause(sim::Core* core) {
+  if (!sample_pause_) return false;
+  sample_pause_ = false;
+  break_ = true;
+  break_core_ = core;
+  break_resumes_ = core != nullptr;
+  return true;
 }
 
 // A domain has passed sample time `t` (its part is due: *next is t). When the other domain does
@@ -514,13 +522,8 @@ void Gap8Soc::run_fc(uint64_t until) {
         return;
     }
     sample_passed(fc_sample_ps_, SamplePart::kFc, cluster_idle);
-    if (sample_pause_) [[unlikely]] {  // run() returns; the next one goes on with this run (Resume::kFc)
-      sample_pause_ = false;
-      break_ = true;
-      break_core_ = &fc;
-      break_resumes_ = true;
-      return;
-    }
+    if (take_sample_pause(&fc)) [[unlikely]]
+      return;  // run() returns; the next one goes on with this run (Resume::kFc)
   }
   fc.run(until);
 }
@@ -537,12 +540,8 @@ void Gap8Soc::run_cluster(uint64_t until) {
     cl.run_until(until);
     if (!cl.paused()) break;
     sample_passed(cl_sample_ps_, SamplePart::kCluster, fc_idle);
-    if (sample_pause_) [[unlikely]] {  // run() returns; the next one goes on with this run (Resume::kCluster)
-      sample_pause_ = false;
-      break_ = true;
-      break_core_ = nullptr;
-      return;
-    }
+    if (take_sample_pause(nullptr)) [[unlikely]]
+      return;  // run() returns; the next one goes on with this run (Resume::kCluster)
   }
   cl.set_pause(UINT64_MAX);
 }

@@ -292,6 +292,7 @@ class Gap8Soc {
   void run_fc(uint64_t until);
   void run_cluster(uint64_t until);
   void sample_passed(uint64_t& next, SamplePart part, bool other_idle);
+  bool take_sample_pause(sim::Core* core);
   // The debugger's stop (debug_break) and what the interrupted run must resume.
   enum class Resume : uint8_t { kNone, kFc, kCluster };
   bool debug_halts_ = false;

@@ -1,8 +1,8 @@
 /*
  * dbg_long_cluster.c - a cluster program that runs for a few host seconds, for the GDB test that
- * interrupts the cluster (tests/debug.cmake, debug.interrupt_cluster): the 8 cores sum L1 words
- * (every core the same array, so that their accesses meet in the banks) for ROUNDS rounds, then
- * the FC prints the sums' combination and exits 0.
+ * interrupts the cluster (tests/debug.cmake, debug.interrupt_cluster): the 8 cores hash the words
+ * of one L1 array (core c starting c words on, so that staggered cores meet in the banks) for
+ * ROUNDS rounds, then the FC prints the hashes' combination and exits 0.
  */
 #include <stdint.h>
 #include <stdio.h>
