@@ -20,6 +20,8 @@ if(GDB_MULTIARCH)
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/cluster.gdb --exit 35)
   gap8sim_debug_test(cycles_unchanged --gdb ${GDB_MULTIARCH} --elf ${DBG_ELF}
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/cycles.gdb --same-cycles --exit 0)
+  gap8sim_debug_test(breaks_cluster --gdb ${GDB_MULTIARCH} --elf ${DBG_ELF}
+    --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/breaks_cluster.gdb --same-cycles --exit 0)
   gap8sim_debug_test(interrupt --gdb ${GDB_MULTIARCH} --elf ${GAP8SIM_WORKLOADS_DIR}/tests/runaway.elf
     --gdb-script ${CMAKE_CURRENT_SOURCE_DIR}/debug/interrupt.gdb --interrupt-after 0.5
     --sim-arg=--max-cycles --sim-arg=2000000000 --exit 76)

@@ -112,6 +112,31 @@ bool Core::decode_slot(uint32_t off) {
   return true;
 }
 
+DecodeCache* Core::code_slot_of(uint32_t pc, uint32_t& slot) const {
+  const memory::Window* w = view_.find(pc);
+  if (w == nullptr || w->host == nullptr || w->ram == nullptr) return nullptr;
+  auto* cache = dynamic_cast<DecodeCache*>(w->ram->code_observer());
+  if (cache == nullptr) return nullptr;
+  slot = (w->ram_offset + (pc - w->base)) / 2;
+  return cache;
+}
+
+// The instruction at pc has a breakpoint's entry (only with a break hook: else the entries are
+// cleared): whether the core stops in front of it. It stops with nothing of the instruction done,
+// the PC on it, as the observer's check after the instruction before leaves it.
+[[gnu::noinline, gnu::cold]] bool Core::break_hit(uint32_t pc) {
+  if (!breaks_armed_ || !break_hook_(*this, pc)) return false;
+  hart_.pc = pc;
+  return true;
+}
+
+// For the loops that do not read superblock entries: whether the instruction at pc is a breakpoint
+// the core stops in front of.
+bool Core::at_break(uint32_t pc) {
+  const uint32_t off = pc - code_base_;
+  return off < code_size_ && code_sums_[off >> 1].state == Superblock::kBreak && break_hit(pc);
+}
+
 // The count of a load or store; a load's rd feeds the next load-use check.
 [[gnu::always_inline]] inline void Core::count_access(const isa::DecodedInsn& d, bool is_load) {
   if (is_load) {
@@ -916,6 +941,10 @@ void Core::loop() {
   uint32_t pc = hart_.pc;
   while (hart_.cycle < until_) {
     const isa::DecodedInsn& d = fetch_fast(pc);
+    if constexpr (!kTrace) {
+      if (breaks_armed_ && at_break(pc)) [[unlikely]]
+        return;
+    }
     if constexpr (kStopAtMemory) {
       if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
         at_access_ = true;
@@ -944,10 +973,16 @@ template <bool kStopAtMemory>
     const isa::DecodedInsn& d = code_slots_[off >> 1];
     const Superblock& b = code_sums_[off >> 1];
     // A summed entry's slot is decoded (a store into code clears the entries of the slots it
-    // clears), so only an instruction that no superblock covers is looked at again.
-    if (b.state != Superblock::kLine && d.exec == nullptr) [[unlikely]] {
-      fetch_slow(pc);  // decodes it
-      continue;
+    // clears), so only an instruction that no superblock covers is looked at again. A breakpoint's
+    // entry is looked at as the core arrives at it, before it may stop in front of an access there
+    // (a core that the scheduler lets go on through that access arrived at it earlier).
+    if (b.state != Superblock::kLine) [[unlikely]] {
+      if (d.exec == nullptr) {
+        fetch_slow(pc);  // decodes it
+        continue;
+      }
+      if (b.state == Superblock::kBreak && break_hit(pc)) [[unlikely]]
+        return;
     }
     if constexpr (kStopAtMemory) {
       if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {

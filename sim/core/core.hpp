@@ -94,6 +94,18 @@ class Core {
     observer_ = o;
     update_entry();
   }
+  /// A debugger's breakpoints in the loops without an observer: where the core reaches an
+  /// instruction whose superblock entry is a breakpoint (DecodeCache::set_breaks), before anything
+  /// of it happens, it calls `hook(core, pc)`; true stops the core there (the hook has called
+  /// request_stop), false steps the instruction as usual. nullptr: no breakpoints (the entries are
+  /// then cleared too). The functional mode's loop does not look at breakpoints.
+  void set_break_hook(std::function<bool(Core&, uint32_t pc)> hook) {
+    break_hook_ = std::move(hook);
+    breaks_armed_ = static_cast<bool>(break_hook_);
+  }
+  /// The decode cache and the slot index (RAM offset / 2) of the instruction at pc in this core's
+  /// view, for DecodeCache::set_breaks; nullptr where pc is no executable RAM.
+  DecodeCache* code_slot_of(uint32_t pc, uint32_t& slot) const;
   /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra); each
   /// call attaches a new shortcut table to it.
   void set_icache(memory::ICache* c) {
@@ -255,6 +267,8 @@ class Core {
   void take_refund(const isa::DecodedInsn& d);
   void take_interrupt();
   bool irq_ready() const { return hart_.mip != 0 && (hart_.mstatus & isa::kMstatusMie) != 0; }
+  bool break_hit(uint32_t pc);
+  bool at_break(uint32_t pc);
   [[noreturn]] void fault(const std::string& what) const;
 
   isa::Hart hart_;  ///< first: the semantics' Hart& is the core's own address (one register less in the loop)
@@ -292,6 +306,8 @@ class Core {
   uint64_t interrupts_ = 0;
   bool irq_stop_ = false;        ///< run()'s loop was cut short for an interrupt
   bool stop_requested_ = false;  ///< request_stop() was called during run()
+  std::function<bool(Core&, uint32_t)> break_hook_;  ///< set_break_hook
+  bool breaks_armed_ = false;                         ///< break_hook_ is set
 
   // Current code window: [code_base_, code_base_ + code_size_) maps onto code_slots_.
   uint32_t code_base_ = 0;

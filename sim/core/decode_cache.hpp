@@ -81,14 +81,43 @@ class DecodeCache final : public memory::CodeObserver {
     uint32_t first = offset >= 2 ? (offset - 2) / 2 : 0;
     uint32_t last = (offset + size - 1) / 2;
     for (uint32_t i = first; i <= last && i < count; ++i) slots_[i].exec = nullptr;
+    clear_sums(first, last);
+    if (!breaks_.empty()) [[unlikely]]
+      mark_breaks();  // (the entries just cleared may hold one)
+  }
+  uint64_t invalidations() const { return invalidations_; }
+
+  /// A debugger's breakpoints, as slot indices (RAM offset / 2): their entries become
+  /// Superblock::kBreak, and the superblocks that may run into them are summed again without them
+  /// (the entries from Superblock::kMaxBytes before each to the instruction after it are cleared,
+  /// as for a store there). The previous set's entries are cleared first; an empty set removes
+  /// them all. Only the entries change: the slots, and so what the instructions do, stay.
+  void set_breaks(std::vector<uint32_t> slots) {
+    for (const uint32_t i : breaks_) clear_sums(i, i);
+    breaks_ = std::move(slots);
+    for (const uint32_t i : breaks_) clear_sums(i, i);
+    mark_breaks();
+  }
+  bool has_breaks() const { return !breaks_.empty(); }
+
+ private:
+  // The superblock entries that may cover slots [first, last]: from kMaxBytes before them to the
+  // instruction after them (whose stall after the last one is in its entry).
+  void clear_sums(uint32_t first, uint32_t last) {
+    const uint32_t count = static_cast<uint32_t>(slots_.size());
     constexpr uint32_t kSpanSlots = Superblock::kMaxBytes / 2;
     for (uint32_t i = first >= kSpanSlots ? first - kSpanSlots : 0; i <= last + 2 && i < count; ++i)
       sums_[i] = Superblock{};
     ++invalidations_;
   }
-  uint64_t invalidations() const { return invalidations_; }
+  void mark_breaks() {
+    for (const uint32_t i : breaks_) {
+      if (i >= slots_.size()) continue;
+      note_decoded(i);  // (its block is cleared when the cache goes, even if the slot never runs)
+      sums_[i].state = Superblock::kBreak;
+    }
+  }
 
- private:
   static constexpr size_t kBlock = 16;  ///< slots per bit of decoded_
   memory::Ram& ram_;
   memory::ZeroedArray<isa::DecodedInsn> slots_;
@@ -97,6 +126,7 @@ class DecodeCache final : public memory::CodeObserver {
   std::optional<TimingParams> sums_timing_;
   unsigned sums_line_shift_ = 31;
   uint64_t invalidations_ = 0;
+  std::vector<uint32_t> breaks_;  ///< set_breaks
 };
 
 }  // namespace gap8::sim

@@ -70,7 +70,9 @@ void Core::sum_superblock(uint32_t off) {
     if (!decode_slot(next)) break;
     const isa::DecodedInsn& e = slots[next >> 1];
     if (next + e.len > span_end) break;
-    if (!timed_statically(e.timing_class) || is_access(e.timing_class) || (e.tags & isa::tag::kReadsPc)) break;
+    if (!timed_statically(e.timing_class) || is_access(e.timing_class) || (e.tags & isa::tag::kReadsPc) ||
+        sums[next >> 1].state == Superblock::kBreak)
+      break;
     if (sums[next >> 1].state == Superblock::kLine) {
       // Continue it, unless the two would span too much, or another line of instructions (decoded
       // from the middle of one of these) already gave it a different stall after its predecessor.

@@ -29,6 +29,9 @@ struct Superblock {
     kUnknown = 0,  ///< not summed yet
     kLine = 1,     ///< summed: the instruction starts (or continues) a superblock
     kStep = 2,     ///< an instruction the core steps alone (its cost depends on its operands or state)
+    /// A debugger's breakpoint (DecodeCache::set_breaks): no superblock runs into it, and the
+    /// core's loop asks its break hook before it steps the instruction (Core::set_break_hook).
+    kBreak = 3,
   };
   enum Flags : uint8_t {
     /// The superblock ends with a jalr whose rs1 is written by the instruction before it, inside

@@ -52,6 +52,7 @@ std::optional<uint32_t> hex32(const std::string& s) {
 GdbServer::GdbServer(soc::Gap8Soc& soc, uint16_t port) : soc_(soc) {
   cores_.push_back(&soc.fc());
   for (unsigned c = 0; c < soc.cluster().cores(); ++c) cores_.push_back(&soc.cluster().core(c));
+  last_hit_.assign(cores_.size(), {1, 0});  // (an odd PC: none)
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (listen_fd_ < 0)
     throw SimError(ExitCode::kUnavailable, fmt::format("--gdb: cannot create a socket: {}", std::strerror(errno)));
@@ -239,11 +240,19 @@ void GdbServer::retire(const sim::Core& core, const isa::DecodedInsn& d, uint32_
     }
   }
   if (step_core_ == &core) note_stop(core, StopKind::kStep);
+  break_at(core, h.npc);
+}
+
+// A core arrives at pc (the observer: after the instruction before; the fast loop: in front of
+// it): whether a breakpoint is there, which then stops it.
+bool GdbServer::break_at(const sim::Core& core, uint32_t pc) {
   for (const Breakpoint& b : breakpoints_)
-    if (b.addr == h.npc) {
+    if (b.addr == pc) {
+      last_hit_[static_cast<size_t>(thread_of(core) - 1)] = {pc, core.hart().instret};
       note_stop(core, b.hw ? StopKind::kHwBreakpoint : StopKind::kBreakpoint);
-      break;
+      return true;
     }
+  return false;
 }
 
 // ---- Serving ------------------------------------------------------------------------------------
@@ -355,12 +364,16 @@ void GdbServer::resume(bool step) {
   stop_core_ = nullptr;
   stop_kind_ = StopKind::kNone;
   poll_countdown_ = kPollInterval;
-  // With nothing to check per instruction (no breakpoint, watchpoint or step, no other observer)
-  // the program runs in the fast loop, and Ctrl-C is polled at the SoC's sample times instead,
-  // where the run can stop and go on unchanged; a power waveform's sampler keeps the checked loop.
-  const bool unwatched = !armed_ && next_ == nullptr && !soc_.sampling();
+  // With nothing to check per instruction but breakpoints (no watchpoint or step, no other
+  // observer) the program runs in the fast loop: a breakpoint is an entry of the decode cache that
+  // the loop stops in front of. Ctrl-C is polled at the SoC's sample times instead, where the run
+  // can stop and go on unchanged; a power waveform's sampler keeps the checked loop, and so does
+  // the functional mode, whose loop has no breakpoint test.
+  const bool unwatched = watches_.empty() && step_core_ == nullptr && next_ == nullptr && !soc_.sampling() &&
+                         (breakpoints_.empty() || !soc_.config().functional);
   if (unwatched) {
     for (sim::Core* c : cores_) c->set_observer(nullptr);
+    if (!breakpoints_.empty()) arm_fast_breaks();
     soc_.set_sampler_from_now(kPollPeriodPs, [this](uint64_t, soc::Gap8Soc::SamplePart) {
       poll_socket();
       if (interrupt_) {
@@ -372,6 +385,7 @@ void GdbServer::resume(bool step) {
   }
   const auto watch_again = [&] {
     if (!unwatched) return;
+    disarm_fast_breaks();
     soc_.set_sampler(0, {});
     for (sim::Core* c : cores_) c->set_observer(this);
   };
@@ -426,6 +440,40 @@ void GdbServer::resume(bool step) {
   }
   g_thread_ = c_thread_ = thread_of(*stop_core_);
   send_packet(last_stop_ = stop_reply());
+}
+
+// The breakpoints into the decode caches of the code they lie in (each core's view: a cluster
+// core's L1 alias at 0 is its own), the hook on every core.
+void GdbServer::arm_fast_breaks() {
+  std::vector<std::pair<sim::DecodeCache*, std::vector<uint32_t>>> sets;
+  for (sim::Core* c : cores_) {
+    c->set_break_hook([this](sim::Core& core, uint32_t pc) { return fast_break_hit(core, pc); });
+    for (const Breakpoint& b : breakpoints_) {
+      uint32_t slot = 0;
+      sim::DecodeCache* cache = c->code_slot_of(b.addr, slot);
+      if (cache == nullptr) continue;
+      auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& s) { return s.first == cache; });
+      if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
+      if (std::find(it->second.begin(), it->second.end(), slot) == it->second.end()) it->second.push_back(slot);
+    }
+  }
+  for (auto& [cache, slots] : sets) {
+    cache->set_breaks(std::move(slots));
+    break_caches_.push_back(cache);
+  }
+}
+
+void GdbServer::disarm_fast_breaks() {
+  for (sim::DecodeCache* cache : break_caches_) cache->set_breaks({});
+  break_caches_.clear();
+  for (sim::Core* c : cores_) c->set_break_hook(nullptr);
+}
+
+// A core in front of a breakpoint's entry: it stops if that is a breakpoint at its own view's PC,
+// unless it stopped there last and has not retired an instruction since (it goes on from a stop).
+bool GdbServer::fast_break_hit(sim::Core& core, uint32_t pc) {
+  if (last_hit_[static_cast<size_t>(thread_of(core) - 1)] == std::pair{pc, core.hart().instret}) return false;
+  return break_at(core, pc);
 }
 
 std::string GdbServer::stop_reply() {

@@ -41,6 +41,7 @@
 #include <deque>
 #include <exception>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/debug/rsp.hpp"
@@ -108,6 +109,10 @@ class GdbServer final : public sim::RetireObserver {
   std::string stop_reply();
   void note_stop(const sim::Core& core, StopKind kind, uint32_t data_addr = 0, WatchKind wk = {});
   void update_armed() { armed_ = !breakpoints_.empty() || !watches_.empty() || step_core_ != nullptr; }
+  void arm_fast_breaks();
+  void disarm_fast_breaks();
+  bool fast_break_hit(sim::Core& core, uint32_t pc);
+  bool break_at(const sim::Core& core, uint32_t pc);
   int thread_of(const sim::Core& core) const;
   sim::Core* core_of(int tid) const;
 
@@ -133,6 +138,13 @@ class GdbServer final : public sim::RetireObserver {
   const sim::Core* step_core_ = nullptr;
   bool armed_ = false;
   uint32_t poll_countdown_ = 1;
+  /// While breakpoints are the only thing watched, the cores run their fast loops with the
+  /// breakpoints in these decode caches (sim::DecodeCache::set_breaks).
+  std::vector<sim::DecodeCache*> break_caches_;
+  /// Per core (tid - 1), the PC and retired count of its last stop at a breakpoint: the fast loop
+  /// does not stop it there again before it has retired an instruction (the check after each
+  /// retired instruction meets each arrival at a breakpoint once).
+  std::vector<std::pair<uint32_t, uint64_t>> last_hit_;
 
   // The last stop.
   StopKind stop_kind_ = StopKind::kNone;

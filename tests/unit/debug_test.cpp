@@ -3,7 +3,9 @@
 // it is (real GAP8 programs stopped thousands of times give the same counts as one plain run).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -218,6 +220,139 @@ TEST_P(DebugBreakResumes, SamplePausesLeaveTheCyclesOfAPlainRun) {
     EXPECT_GT(paused.breaks, static_cast<unsigned>(plain.r.simulated_us * 1e6 / static_cast<double>(period_ps) / 2));
     expect_same(plain, paused);
   }
+}
+
+// The SoC's cores, FC first.
+std::vector<sim::Core*> cores_of(soc::Gap8Soc& soc) {
+  std::vector<sim::Core*> v{&soc.fc()};
+  for (unsigned i = 0; i < soc.cluster().cores(); ++i) v.push_back(&soc.cluster().core(i));
+  return v;
+}
+
+size_t index_of(const std::vector<sim::Core*>& cores, const sim::Core& c) {
+  return static_cast<size_t>(std::find(cores.begin(), cores.end(), &c) - cores.begin());
+}
+
+// Per core, the instruction counts at which it stopped at a breakpoint, and the run's counts.
+struct Hits {
+  std::vector<std::vector<uint64_t>> at;
+  Counts counts;
+};
+
+// The checked loop's breakpoints: the check after each retired instruction of the next PC (as the
+// GDB server's observer makes it).
+class CheckedBreaks final : public sim::RetireObserver {
+ public:
+  CheckedBreaks(soc::Gap8Soc& soc, const std::vector<uint32_t>& pcs, Hits& hits)
+      : soc_(soc), cores_(cores_of(soc)), pcs_(pcs), hits_(hits) {}
+  void retire(const sim::Core& core, const isa::DecodedInsn&, uint32_t, uint32_t) override {
+    if (std::find(pcs_.begin(), pcs_.end(), core.hart().npc) == pcs_.end()) return;
+    const size_t i = index_of(cores_, core);
+    hits_.at[i].push_back(core.hart().instret);
+    soc_.debug_break(*cores_[i]);
+  }
+
+ private:
+  soc::Gap8Soc& soc_;
+  std::vector<sim::Core*> cores_;
+  const std::vector<uint32_t>& pcs_;
+  Hits& hits_;
+};
+
+// The program with breakpoints at `pcs`, run to its end through every stop: in the checked loop
+// (an observer), or in the fast loop with the breakpoints in the decode caches. In the fast loop a
+// core that goes on from its stop at a breakpoint does not stop there again before it has retired
+// an instruction, as the GDB server rules it.
+Hits run_with_breaks(const std::string& elf, const std::vector<uint32_t>& pcs, bool fast) {
+  soc::SocConfig cfg;
+  cfg.stdout_sink = [](std::string_view) {};
+  soc::Gap8Soc soc(cfg);
+  soc.load(elf);
+  std::vector<sim::Core*> cores = cores_of(soc);
+  Hits hits;
+  hits.at.resize(cores.size());
+  CheckedBreaks checked(soc, pcs, hits);
+  std::vector<std::pair<uint32_t, uint64_t>> last_hit(cores.size(), {1, 0});
+  std::vector<sim::DecodeCache*> caches;
+  if (fast) {
+    std::vector<std::pair<sim::DecodeCache*, std::vector<uint32_t>>> sets;
+    for (sim::Core* c : cores) {
+      c->set_break_hook([&](sim::Core& core, uint32_t pc) {
+        const size_t i = index_of(cores, core);
+        if (std::find(pcs.begin(), pcs.end(), pc) == pcs.end() || last_hit[i] == std::pair{pc, core.hart().instret})
+          return false;
+        last_hit[i] = {pc, core.hart().instret};
+        hits.at[i].push_back(core.hart().instret);
+        soc.debug_break(core);
+        return true;
+      });
+      for (uint32_t pc : pcs) {
+        uint32_t slot = 0;
+        sim::DecodeCache* cache = c->code_slot_of(pc, slot);
+        if (cache == nullptr) continue;
+        auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& e) { return e.first == cache; });
+        if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
+        if (std::find(it->second.begin(), it->second.end(), slot) == it->second.end()) it->second.push_back(slot);
+      }
+    }
+    for (auto& [cache, slots] : sets) cache->set_breaks(slots);
+  } else {
+    soc.set_observer(&checked);
+  }
+  do {
+    hits.counts.r = soc.run(100'000'000);
+    hits.counts.breaks += hits.counts.r.reason == soc::StopReason::kBreak;
+  } while (hits.counts.r.reason == soc::StopReason::kBreak);
+  for (sim::Core* c : cores) hits.counts.stats.push_back(c->stats());
+  return hits;
+}
+
+// Breakpoints in the fast loop (sim::DecodeCache::set_breaks) stop each core at the same
+// instructions as the checked loop's, at PCs inside superblocks, at their starts, at accesses and
+// in loops, and the runs end with the counts of a plain run.
+TEST_P(DebugBreakResumes, FastLoopBreakpointsStopWhereTheCheckedLoopStops) {
+  std::string elf = std::string(GAP8SIM_WORKLOADS_DIR) + "/" + GetParam();
+  ASSERT_TRUE(std::filesystem::exists(elf)) << elf << " not built";
+  // The PCs the cluster's cores run, by how often: breakpoints at the most frequent (inner loops),
+  // at the median and at rare ones.
+  std::map<uint32_t, uint64_t> runs;
+  {
+    class Pcs final : public sim::RetireObserver {
+     public:
+      explicit Pcs(std::map<uint32_t, uint64_t>& m) : m_(m) {}
+      void retire(const sim::Core&, const isa::DecodedInsn&, uint32_t pc, uint32_t) override { ++m_[pc]; }
+      std::map<uint32_t, uint64_t>& m_;
+    };
+    soc::SocConfig cfg;
+    cfg.stdout_sink = [](std::string_view) {};
+    soc::Gap8Soc soc(cfg);
+    soc.load(elf);
+    Pcs pcs(runs);
+    soc.set_observer(&pcs);
+    soc.run(100'000'000);
+  }
+  std::vector<std::pair<uint64_t, uint32_t>> by_count;
+  for (const auto& [pc, n] : runs) by_count.emplace_back(n, pc);
+  std::sort(by_count.rbegin(), by_count.rend());
+  ASSERT_GT(by_count.size(), 8u);
+  std::vector<uint32_t> pcs;
+  for (size_t k : {size_t{0}, size_t{1}, size_t{3}, by_count.size() / 2, by_count.size() * 3 / 4, by_count.size() - 1})
+    pcs.push_back(by_count[k].second);
+  const Counts plain = run_program(elf, 0);
+  const Hits checked = run_with_breaks(elf, pcs, false);
+  const Hits fast = run_with_breaks(elf, pcs, true);
+  EXPECT_GT(fast.counts.breaks, 2u);
+  for (size_t i = 0; i < checked.at.size(); ++i) {
+    SCOPED_TRACE("core " + std::to_string(i));
+    // The fast loop also stops at a core's first instruction (a cluster core's entry), which the
+    // checked loop, looking at the next PC after each retired instruction, does not see.
+    std::vector<uint64_t> fast_hits = fast.at[i];
+    if (!fast_hits.empty() && fast_hits[0] == 0 && (checked.at[i].empty() || checked.at[i][0] != 0))
+      fast_hits.erase(fast_hits.begin());
+    EXPECT_EQ(checked.at[i], fast_hits);
+  }
+  expect_same(plain, checked.counts);
+  expect_same(plain, fast.counts);
 }
 
 INSTANTIATE_TEST_SUITE_P(Programs, DebugBreakResumes,
