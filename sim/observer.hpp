@@ -1,6 +1,8 @@
-// The interface of observers that watch every retired instruction of a core (the instruction
-// tracer, the function profiler). The core calls retire() only from the traced instantiation of its
-// loop (sim/core/core.hpp), so the fast loop carries neither the test nor the virtual call.
+// The interfaces of observers that watch the instructions a core retires: every one of them
+// (RetireObserver: the instruction tracer, the GDB server), or runs of them inside one function
+// (BlockObserver: the function profiler). The core calls retire() only from the traced
+// instantiation of its loop and retire_block() only from the block observer's (sim/core/core.hpp),
+// so the fast loop carries neither the test nor the virtual call.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +18,18 @@ class RetireObserver {
   virtual ~RetireObserver() = default;
   /// After an instruction has retired: the core's clock and statistics include its `cycles`.
   virtual void retire(const Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) = 0;
+};
+
+class BlockObserver {
+ public:
+  virtual ~BlockObserver() = default;
+  /// After `count` instructions retired in a row (the core's clock and statistics include them):
+  /// the first at first_pc, the last `last` (its slot), which went on to next_pc; none of them but
+  /// the first starts at one of the boundaries the observer gave the decode cache
+  /// (DecodeCache::set_boundaries), and only the last may be a jump, a taken branch, an mret or the
+  /// end of a hardware loop.
+  virtual void retire_block(const Core& core, uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc,
+                            uint64_t count) = 0;
 };
 
 }  // namespace gap8::sim

@@ -29,3 +29,14 @@ add_test(NAME profile.sleep_timeline
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_sleep_check.py $<TARGET_FILE:gap8sim>
           ${CMAKE_CURRENT_BINARY_DIR}/profile_sleep_check ${GAP8SIM_WORKLOADS_DIR}/cluster/cl_mutex.elf
           ${GAP8SIM_WORKLOADS_DIR}/dma/dma_double_buffer.elf ${GAP8SIM_WORKLOADS_DIR}/tests/sdk_irq.elf)
+# The function profile from the fast loop's superblocks (the profiler alone) and from the traced
+# loop (beside a tracer) is the same, where code falls through from one function into the next
+# (workloads/profile/prof_fallthrough), with interrupt handlers, on eight cores, on the FC's loops
+# and on PULP-Dronet.
+add_test(NAME profile.functions_both_loops
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_paths_check.py $<TARGET_FILE:gap8sim>
+          ${CMAKE_CURRENT_BINARY_DIR}/profile_paths_check
+          --expect prof_fall_a:10:20 --expect prof_fall_b:0:20 ${GAP8SIM_WORKLOADS_DIR}/profile/prof_fallthrough.elf
+          ${GAP8SIM_WORKLOADS_DIR}/tests/sdk_irq.elf ${GAP8SIM_WORKLOADS_DIR}/cluster/cl_mutex.elf
+          ${GAP8SIM_WORKLOADS_DIR}/bench/fc_compute.elf ${GAP8SIM_WORKLOADS_DIR}/dronet/dronet.elf)
+set_tests_properties(profile.functions_both_loops PROPERTIES TIMEOUT 300)

@@ -932,7 +932,7 @@ void Core::loop() {
   if constexpr (!kTrace) {
     // (sums_ok_ is that of the current code window; outside it, superblock_loop finds the window)
     if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
-      superblock_loop<kStopAtMemory>();
+      superblock_loop<kStopAtMemory, false>();
       return;
     }
   }
@@ -957,17 +957,47 @@ void Core::loop() {
   }
 }
 
-// loop() by superblocks: the same stops (until_, a data access at or after access_limit_), a
-// superblock at a time.
+// loop() for a block observer: the superblock loop that reports each superblock, part or step
+// (kBlocks), or the step that reports each instruction where the code window has no superblocks.
 template <bool kStopAtMemory>
+void Core::loop_blocks() {
+  if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
+    superblock_loop<kStopAtMemory, true>();
+    return;
+  }
+  uint32_t pc = hart_.pc;
+  while (hart_.cycle < until_) {
+    const isa::DecodedInsn& d = fetch_fast(pc);
+    if constexpr (kStopAtMemory) {
+      if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
+        at_access_ = true;
+        access_addr_ = isa::effective_address(hart_, d);
+        return;
+      }
+    }
+    const uint64_t before = hart_.instret;
+    step_inline<false>(d, pc);
+    if (hart_.instret != before) block_observer_->retire_block(*this, pc, d, hart_.pc, 1);
+    pc = hart_.pc;
+  }
+}
+
+// loop() by superblocks: the same stops (until_, a data access at or after access_limit_), a
+// superblock at a time. kBlocks: each superblock, part or step is reported to the block observer,
+// and no loop runs in place (each pass is reported).
+template <bool kStopAtMemory, bool kBlocks>
 [[gnu::always_inline]] inline void Core::superblock_loop() {
   uint32_t pc = hart_.pc;
   while (hart_.cycle < until_) {
     const uint32_t off = pc - code_base_;
     if (off >= code_size_) [[unlikely]] {
       fetch_slow(pc);  // decodes it and moves to its window
-      if (!sums_ok_) [[unlikely]]
-        return loop<false, kStopAtMemory>();
+      if (!sums_ok_) [[unlikely]] {
+        if constexpr (kBlocks)
+          return loop_blocks<kStopAtMemory>();
+        else
+          return loop<false, kStopAtMemory>();
+      }
       continue;
     }
     const isa::DecodedInsn& d = code_slots_[off >> 1];
@@ -993,6 +1023,13 @@ template <bool kStopAtMemory>
         stop_sums_ = &b;
         return;
       }
+    }
+    if constexpr (kBlocks) {
+      const uint64_t before = hart_.instret;
+      const uint32_t next = dispatch(d, b, pc);
+      if (hart_.instret != before) block_observer_->retire_block(*this, pc, *prev_, next, hart_.instret - before);
+      pc = next;
+      continue;
     }
     const uint32_t next = dispatch(d, b, pc);
     // A branch back to the superblock's own entry or before it: a loop that may run in place (a
@@ -1147,6 +1184,8 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
         observer_ != nullptr ? loop_functional<true>() : loop_functional<false>();
       else if (observer_ != nullptr)
         stop_at_memory ? loop<true, true>() : loop<true, false>();
+      else if (block_observer_ != nullptr)
+        stop_at_memory ? loop_blocks<true>() : loop_blocks<false>();
       else
         stop_at_memory ? loop<false, true>() : loop<false, false>();
     });
@@ -1165,10 +1204,14 @@ uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
   return at_access_ && state_ == CoreState::kRunning ? hart_.cycle : kNotAtAccess;
 }
 
-template <bool kFromAccess>
+template <bool kFromAccess, bool kBlocks>
 [[gnu::always_inline]] inline uint64_t Core::run_to_access_fast(uint64_t until, uint64_t access_limit) {
-  if (general_entry_) [[unlikely]]  // an observer, an IRQ line up, or not running
-    return run_to_access_general(until, access_limit);
+  if constexpr (!kBlocks) {
+    if (general_entry_) [[unlikely]] {  // an observer, an IRQ line up, or not running
+      if (blocks_entry_) return run_to_access_blocks<kFromAccess>(until, access_limit);
+      return run_to_access_general(until, access_limit);
+    }
+  }
   at_access_ = false;
   until_ = until;
   run_until_ = until;  // until_ may be cut to 0 during the loop; access_limit_ is not changed
@@ -1184,17 +1227,29 @@ template <bool kFromAccess>
         if constexpr (kFromAccess) {
           if (hart_.cycle >= until_) return;
           const uint32_t pc = hart_.pc;
-          if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
-            dispatch(*stop_slot_, *stop_sums_, pc);
+          const auto first = [&] {
+            if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
+              dispatch(*stop_slot_, *stop_sums_, pc);
+            } else {
+              const isa::DecodedInsn& d = fetch_fast(pc);
+              if (sums_ok_) [[likely]]
+                dispatch(d, code_sums_[(pc - code_base_) >> 1], pc);
+              else
+                step_inline<false>(d, pc);
+            }
+          };
+          if constexpr (kBlocks) {
+            const uint64_t before = hart_.instret;
+            first();
+            if (hart_.instret != before) block_observer_->retire_block(*this, pc, *prev_, hart_.pc, hart_.instret - before);
           } else {
-            const isa::DecodedInsn& d = fetch_fast(pc);
-            if (sums_ok_) [[likely]]
-              dispatch(d, code_sums_[(pc - code_base_) >> 1], pc);
-            else
-              step_inline<false>(d, pc);
+            first();
           }
         }
-        loop<false, true>();
+        if constexpr (kBlocks)
+          loop_blocks<true>();
+        else
+          loop<false, true>();
       })) [[unlikely]]
     return run_to_access_general(run_until_, access_limit_);
   if (at_access_) [[likely]]
@@ -1204,12 +1259,18 @@ template <bool kFromAccess>
   return kNotAtAccess;
 }
 
+// run_to_access's plain entry with a block observer (blocks_entry_), out of the plain loop's way.
+template <bool kFromAccess>
+[[gnu::noinline]] uint64_t Core::run_to_access_blocks(uint64_t until, uint64_t access_limit) {
+  return run_to_access_fast<kFromAccess, true>(until, access_limit);
+}
+
 [[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {
-  return run_to_access_fast<false>(until, access_limit);
+  return run_to_access_fast<false, false>(until, access_limit);
 }
 
 [[gnu::flatten]] uint64_t Core::run_from_access(uint64_t until, uint64_t access_limit) {
-  return run_to_access_fast<true>(until, access_limit);
+  return run_to_access_fast<true, false>(until, access_limit);
 }
 
 void Core::sleep_until(uint64_t cycle) {
@@ -1225,5 +1286,7 @@ template void Core::loop<true, true>();
 template void Core::loop<true, false>();
 template void Core::loop<false, true>();
 template void Core::loop<false, false>();
+template void Core::loop_blocks<true>();
+template void Core::loop_blocks<false>();
 
 }  // namespace gap8::sim

@@ -28,6 +28,7 @@
 namespace gap8::sim {
 
 class RetireObserver;
+class BlockObserver;
 class PerfCounters;
 
 /// Where a core's cycles went. Every cycle is in exactly one bucket: cycles == sum of the buckets.
@@ -92,6 +93,13 @@ class Core {
   /// Any observer of retired instructions (the tracer, the profiler); nullptr: the fast loop.
   void set_observer(RetireObserver* o) {
     observer_ = o;
+    update_entry();
+  }
+  /// An observer of runs of retired instructions (sim/observer.hpp): the superblock loop calls it
+  /// after each superblock, part or step, without loops run in place. An observer of every
+  /// instruction (set_observer) takes precedence, and the functional mode calls neither.
+  void set_block_observer(BlockObserver* o) {
+    block_observer_ = o;
     update_entry();
   }
   /// A debugger's breakpoints in the loops without an observer: where the core reaches an
@@ -220,8 +228,10 @@ class Core {
   template <bool kTrace>
   void loop_functional();
   bool functional_step_end(const isa::DecodedInsn& d);
-  template <bool kFromAccess>
+  template <bool kFromAccess, bool kBlocks>
   uint64_t run_to_access_fast(uint64_t until, uint64_t access_limit);
+  template <bool kFromAccess>
+  uint64_t run_to_access_blocks(uint64_t until, uint64_t access_limit);
   template <bool kTrace>
   uint32_t step_inline(const isa::DecodedInsn& d, uint32_t pc);  ///< pc: hart().pc, from a register
   uint32_t issue_cost(const isa::DecodedInsn& d, uint32_t pc);
@@ -231,8 +241,10 @@ class Core {
   template <bool kTrace>
   void retire(const isa::DecodedInsn& d, uint32_t pc, uint32_t next, uint32_t cost);
   // Superblocks (sim/core/superblock.hpp).
-  template <bool kStopAtMemory>
+  template <bool kStopAtMemory, bool kBlocks>
   void superblock_loop();
+  template <bool kStopAtMemory>
+  void loop_blocks();
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access);
@@ -282,13 +294,15 @@ class Core {
   CoreState state_ = CoreState::kOff;
   bool functional_ = false;
   RetireObserver* observer_ = nullptr;
-  /// observer_ != nullptr || hart_.mip != 0 || state_ != kRunning, kept by the only writers of the
-  /// three (set_observer, set_irq_lines, set_state): run_to_access then takes the general entry
+  /// observer_ != nullptr || block_observer_ != nullptr || hart_.mip != 0 || state_ != kRunning,
+  /// kept by the only writers of the four (set_observer, set_block_observer, set_irq_lines, set_state): run_to_access then takes the general entry
   /// (which takes an interrupt if MIE is set). One test where there were three.
   bool general_entry_ = true;
   void update_entry() {
-    general_entry_ = observer_ != nullptr || hart_.mip != 0 || state_ != CoreState::kRunning;
+    general_entry_ = observer_ != nullptr || block_observer_ != nullptr || hart_.mip != 0 || state_ != CoreState::kRunning;
+    blocks_entry_ = observer_ == nullptr && block_observer_ != nullptr && hart_.mip == 0 && state_ == CoreState::kRunning;
   }
+
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)
@@ -340,6 +354,10 @@ class Core {
   uint32_t blocked_regs_[32] = {};  ///< the registers when block() was called
   uint64_t CoreStats::*sleep_bucket_ = &CoreStats::sleep;  ///< where the current sleep is counted
   bool refund_ = false;              ///< set by refund_store() during the current store
+  BlockObserver* block_observer_ = nullptr;  ///< set_block_observer
+  /// Of the general entries, the one that is the plain loop with a block observer: run_to_access
+  /// takes the plain entry's path with the observer's loop.
+  bool blocks_entry_ = false;
 };
 
 }  // namespace gap8::sim

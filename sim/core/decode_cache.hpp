@@ -100,6 +100,28 @@ class DecodeCache final : public memory::CodeObserver {
   }
   bool has_breaks() const { return !breaks_.empty(); }
 
+  /// Slots (RAM offset / 2) that no superblock runs into: each starts one (a block observer's
+  /// boundaries, sim/observer.hpp: the function profiler's function starts and ends). The entries
+  /// that may cover them are cleared; an empty set removes them.
+  void set_boundaries(const std::vector<uint32_t>& slots) {
+    for (size_t w = 0; w < boundaries_.size(); ++w)
+      for (uint64_t m = boundaries_[w]; m != 0; m &= m - 1) {
+        const uint32_t i = static_cast<uint32_t>(w * 64 + static_cast<size_t>(__builtin_ctzll(m)));
+        clear_sums(i, i);
+      }
+    boundaries_.clear();
+    if (slots.empty()) return;
+    boundaries_.assign((slots_.size() + 63) / 64, 0);
+    for (const uint32_t i : slots) {
+      if (i >= slots_.size()) continue;
+      boundaries_[i / 64] |= uint64_t{1} << (i % 64);
+      clear_sums(i, i);
+    }
+    if (!breaks_.empty()) mark_breaks();
+  }
+  /// Whether slot i is such a boundary.
+  bool boundary(uint32_t i) const { return !boundaries_.empty() && ((boundaries_[i / 64] >> (i % 64)) & 1) != 0; }
+
  private:
   // The superblock entries that may cover slots [first, last]: from kMaxBytes before them to the
   // instruction after them (whose stall after the last one is in its entry).
@@ -127,6 +149,7 @@ class DecodeCache final : public memory::CodeObserver {
   unsigned sums_line_shift_ = 31;
   uint64_t invalidations_ = 0;
   std::vector<uint32_t> breaks_;  ///< set_breaks
+  std::vector<uint64_t> boundaries_;  ///< set_boundaries: bit i % 64 of word i / 64 (empty: none)
 };
 
 }  // namespace gap8::sim

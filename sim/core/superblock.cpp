@@ -71,7 +71,7 @@ void Core::sum_superblock(uint32_t off) {
     const isa::DecodedInsn& e = slots[next >> 1];
     if (next + e.len > span_end) break;
     if (!timed_statically(e.timing_class) || is_access(e.timing_class) || (e.tags & isa::tag::kReadsPc) ||
-        sums[next >> 1].state == Superblock::kBreak)
+        sums[next >> 1].state == Superblock::kBreak || code_cache_->boundary((code_ram_offset_ + next) >> 1))
       break;
     if (sums[next >> 1].state == Superblock::kLine) {
       // Continue it, unless the two would span too much, or another line of instructions (decoded

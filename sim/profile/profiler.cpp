@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 
 #include "sim/core/timing.hpp"
@@ -77,6 +78,13 @@ Profiler::Profiler(soc::Gap8Soc& soc, ProfilerOptions options)
   }
   stacks_.resize(cores_.size());
   tracks_.resize(cores_.size());
+  for (size_t i = 0; i < cores_.size(); ++i) {
+    const unsigned key = hart_key(cores_[i]->hart().hartid);
+    for (size_t j = 0; j < i; ++j)
+      if (hart_key(cores_[j]->hart().hartid) == key)
+        throw std::logic_error(fmt::format("profiler: cores {} and {} have the same hart key", j, i));
+    track_index_[key] = static_cast<uint8_t>(i);
+  }
   soc.region_device().set_listener(this);
   if (options_.timeline) {
     for (size_t i = 0; i < cores_.size(); ++i)
@@ -271,7 +279,43 @@ void Profiler::sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cy
 }
 
 void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc, uint32_t /*cycles*/) {
+  account(c, pc, d, c.hart().npc);
+}
+
+void Profiler::retire_block(const sim::Core& c, uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc,
+                            uint64_t /*count*/) {
+  account(c, first_pc, last, next_pc);
+}
+
+// The fast loop's runs of instructions as blocks: superblocks end at every address where the
+// symbol that SymbolTable::find gives may change (each symbol's start and end), so all the
+// instructions of a block lie in the function of its first; calls, returns, tail calls and mret
+// are last instructions. So a block is accounted as its instructions one by one would be.
+void Profiler::attach_blocks() {
+  std::vector<std::pair<sim::DecodeCache*, std::vector<uint32_t>>> sets;
+  for (sim::Core* c : cores_) {
+    for (const sim::Symbol& sym : symbols_.symbols()) {
+      for (const uint32_t addr : {sym.addr, sym.addr + sym.size}) {
+        uint32_t slot = 0;
+        sim::DecodeCache* cache = c->code_slot_of(addr, slot);
+        if (cache == nullptr) continue;
+        auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& e) { return e.first == cache; });
+        if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
+        it->second.push_back(slot);
+      }
+    }
+  }
+  for (auto& [cache, slots] : sets) cache->set_boundaries(slots);
+  for (sim::Core* c : cores_) c->set_block_observer(this);
+}
+
+// Instructions retired in a row in the function of first_pc, the last one `last`, which went on to
+// next_pc. They are counted as the core counts them (its retired count): a store the profiler's
+// region markers made free is not an instruction of the program.
+void Profiler::account(const sim::Core& c, uint32_t pc, const isa::DecodedInsn& d, uint32_t next_pc) {
   CoreTrack& t = track_of(c);
+  const uint64_t count = c.hart().instret - t.last_instret;
+  t.last_instret = c.hart().instret;
   const uint64_t total = c.stats().cycles();
   const sim::Symbol* fn = pc - t.lo < t.hi - t.lo ? t.cur : function_at(t, pc);
   if (!t.started) {
@@ -284,13 +328,13 @@ void Profiler::retire(const sim::Core& c, const isa::DecodedInsn& d, uint32_t pc
   }
   FnCounters& f = *t.cur_counters;  // (fns[fn])
   f.exclusive += total - t.last_cycles;
-  ++f.instructions;
+  f.instructions += count;
   t.last_cycles = total;
-  t.next_pc = c.hart().npc;
+  t.next_pc = next_pc;
   auto tc = static_cast<sim::TimingClass>(d.timing_class);
   if (tc == sim::TimingClass::kMret) leave_trap(t, total);
   if (tc == sim::TimingClass::kJal || tc == sim::TimingClass::kJalr) {
-    const uint32_t target = c.hart().npc;
+    const uint32_t target = next_pc;
     if (d.rd == 1 || d.rd == 5) {
       enter(t, symbols_.find(target), total);
     } else if (tc == sim::TimingClass::kJalr && d.rd == 0 && (d.rs1 == 1 || d.rs1 == 5)) {

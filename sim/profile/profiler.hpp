@@ -105,19 +105,22 @@ struct TimelineEvent {
 };
 
 struct ProfilerOptions {
-  bool functions = false;  ///< attribute cycles to ELF functions (uses the traced loop)
+  bool functions = false;  ///< attribute cycles to ELF functions (per retired instruction or run of them)
   bool timeline = false;   ///< record the events of --timeline (sleep periods from the sleep hooks)
 };
 
-class Profiler final : public RegionListener, public sim::RetireObserver {
+class Profiler final : public RegionListener, public sim::RetireObserver, public sim::BlockObserver {
  public:
   Profiler(soc::Gap8Soc& soc, ProfilerOptions options);
   Profiler(const Profiler&) = delete;
   Profiler& operator=(const Profiler&) = delete;
   ~Profiler() override;
 
-  /// True when the profiler must see every retired instruction (install it as the cores' observer).
+  /// True when the profiler must see the retired instructions: install it as the cores' observer,
+  /// of every instruction (the traced loop, with a tracer or the GDB server) or, alone, of their runs
+  /// (attach_blocks: the fast loop's superblocks, which then end at every symbol's start and end).
   bool wants_retire() const { return options_.functions; }
+  void attach_blocks();
 
   /// DMA hook: a function that returns the DMA bytes moved so far (snapshot at region markers).
   void set_dma_counters(std::function<DmaBytes()> f) { dma_counters_ = std::move(f); }
@@ -131,6 +134,8 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   void region_begin(int core_index, const std::string& name, uint64_t macs) override;
   void region_end(int core_index, const std::string& name) override;
   void retire(const sim::Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) override;
+  void retire_block(const sim::Core& core, uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc,
+                    uint64_t count) override;
 
   /// After the run: closes regions left open (listed in warnings()) and takes the final snapshot.
   void finish();
@@ -179,6 +184,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   };
   struct CoreTrack {
     uint64_t last_cycles = 0;  ///< stats cycles at the previous retire
+    uint64_t last_instret = 0; ///< the core's retired count then
     uint64_t last_sleep = 0;   ///< sleep + dma_wait cycles the timeline has recorded
     size_t sleep_event = SIZE_MAX;  ///< index in events_ of the core's last sleep period
     bool started = false;
@@ -191,16 +197,10 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   };
 
   const sim::Core& core(unsigned i) const { return *cores_[i]; }
-  /// The track of core c (cores_[i]'s is tracks_[i]); the last one found is tried first.
-  CoreTrack& track_of(const sim::Core& c) {
-    if (&c != last_core_) [[unlikely]] {
-      size_t i = 0;
-      while (cores_[i] != &c) ++i;
-      last_core_ = &c;
-      last_track_ = &tracks_[i];
-    }
-    return *last_track_;
-  }
+  /// The track of core c (cores_[i]'s is tracks_[i]), by its hart ID: {cluster id at bits 10:5,
+  /// core id at 3:0}, the FC's cluster id 32 (the cluster cores alternate from one run to the next).
+  static unsigned hart_key(uint32_t hartid) { return ((hartid >> 5) & 32u) | (hartid & 15u); }
+  CoreTrack& track_of(const sim::Core& c) { return tracks_[track_index_[hart_key(c.hart().hartid)]]; }
   uint64_t now_ps(int core_index) const;
   std::vector<Breakdown> snapshot(uint64_t t_ps) const;
   DmaBytes dma_now() const { return dma_counters_ ? dma_counters_() : DmaBytes{}; }
@@ -212,6 +212,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   void leave_trap(CoreTrack& t, uint64_t now);
   Frame pop_frame(CoreTrack& t, uint64_t now);
   void leave(CoreTrack& t, uint64_t now);
+  void account(const sim::Core& c, uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc);
   void sleep_event(int core_index, uint64_t start_cycle, uint64_t end_cycle);
 
   soc::Gap8Soc& soc_;
@@ -224,8 +225,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver {
   std::map<std::string, size_t> by_name_;
   std::vector<Breakdown> total_;
   std::vector<CoreTrack> tracks_;
-  const sim::Core* last_core_ = nullptr;
-  CoreTrack* last_track_ = nullptr;
+  std::array<uint8_t, 64> track_index_{};  ///< by hart_key
   std::vector<TimelineEvent> events_;
   std::vector<std::string> warnings_;
   std::function<DmaBytes()> dma_counters_;

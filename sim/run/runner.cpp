@@ -183,6 +183,8 @@ RunOutcome run(const RunSpec& spec, const Log& log_in) {
     if (observer != nullptr) {
       tee = std::make_unique<TeeObserver>(observer, profiler.get());
       observer = tee.get();
+    } else if (!spec.gdb_port && !spec.functional) {
+      profiler->attach_blocks();  // the fast loop, reporting its superblocks
     } else {
       observer = profiler.get();
     }

@@ -12,6 +12,7 @@
 
 #include "memory/device.hpp"
 #include "memory/icache.hpp"
+#include "sim/observer.hpp"
 #include "tests/unit/core_harness.hpp"
 
 namespace gap8::test {
@@ -706,6 +707,73 @@ TEST(Superblock, AStoreIntoCodeClearsTheEntriesThatCoverIt) {
   h.run();
   EXPECT_EQ(h.x(7), 1u + 5u);
   EXPECT_EQ(sums[0].state, sim::Superblock::kLine);
+}
+
+// The runs of instructions the superblock loop reports to a block observer.
+struct Blocks final : sim::BlockObserver {
+  std::vector<std::pair<uint32_t, uint64_t>> seen;  // first PC, instructions
+  void retire_block(const sim::Core&, uint32_t first_pc, const isa::DecodedInsn&, uint32_t, uint64_t count) override {
+    seen.emplace_back(first_pc, count);
+  }
+};
+
+// A block observer's boundary (DecodeCache::set_boundaries) ends the superblocks that would run
+// into it, and the observer sees the runs on each side of it; without it, one run.
+TEST(Superblock, ABoundaryEndsSuperblocksAndTheBlockObserverSeesEachSide) {
+  for (const bool bounded : {false, true}) {
+    SCOPED_TRACE(bounded ? "a boundary at the third instruction" : "no boundary");
+    CoreHarness h;
+    h.program({addi(5, 5, 1), addi(6, 6, 1), addi(7, 7, 1), addi(8, 8, 1), kEbreak});
+    if (bounded) h.cache().set_boundaries({4});  // (slot = RAM offset / 2: the instruction at B + 8)
+    Blocks blocks;
+    h.core().set_block_observer(&blocks);
+    h.run();
+    const sim::Superblock* sums = h.cache().sums();
+    EXPECT_EQ(sums[0].insns, bounded ? 2u : 4u);
+    EXPECT_EQ(sums[4].insns, 2u);
+    ASSERT_GE(blocks.seen.size(), bounded ? 2u : 1u);
+    EXPECT_EQ(blocks.seen[0], std::make_pair(B, uint64_t{bounded ? 2u : 4u}));
+    if (bounded) {
+      EXPECT_EQ(blocks.seen[1], std::make_pair(B + 8, uint64_t{2}));
+    }
+    EXPECT_EQ(h.x(8), 1u);
+  }
+}
+
+// A breakpoint's entry (DecodeCache::set_breaks): the core stops in front of it with nothing of it
+// done, goes on past it when the hook says no, and runs as before once it is removed.
+TEST(Superblock, ABreakpointStopsTheCoreInFrontOfItsInstruction) {
+  CoreHarness plain;
+  plain.program({addi(5, 5, 1), addi(6, 6, 1), addi(7, 7, 1), addi(8, 8, 1), kEbreak});
+  plain.run();
+  CoreHarness h;
+  h.program({addi(5, 5, 1), addi(6, 6, 1), addi(7, 7, 1), addi(8, 8, 1), kEbreak});
+  h.run();  // (summed first: the breakpoint must clear the superblock that covers it)
+  h.core().reset(B);
+  for (unsigned r = 5; r <= 8; ++r) h.hart().x[r] = 0;
+  const sim::CoreStats before = h.stats();
+  const uint64_t cycle0 = h.core().cycle();
+  int asked = 0;
+  h.core().set_break_hook([&](sim::Core& core, uint32_t pc) {
+    ++asked;
+    if (asked > 1) return false;  // the second time: go on through it
+    EXPECT_EQ(pc, B + 8);
+    core.request_stop();
+    return true;
+  });
+  h.cache().set_breaks({4});
+  h.core().run(cycle0 + 1000);
+  EXPECT_EQ(h.hart().pc, B + 8);
+  EXPECT_EQ(h.x(6), 1u);
+  EXPECT_EQ(h.x(7), 0u);
+  EXPECT_EQ(h.stats().instructions - before.instructions, 2u);
+  h.core().run(cycle0 + 1000);
+  EXPECT_EQ(asked, 2);
+  EXPECT_EQ(h.x(8), 1u);
+  EXPECT_EQ(h.core().cycle() - cycle0, plain.core().cycle());
+  h.cache().set_breaks({});
+  h.core().set_break_hook(nullptr);
+  EXPECT_EQ(h.cache().sums()[0].state, sim::Superblock::kUnknown);
 }
 
 }  // namespace
