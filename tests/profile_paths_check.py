@@ -3,11 +3,12 @@
 runs of instructions (superblocks that end at every symbol's start and end); beside a tracer it takes
 every retired instruction from the traced loop. The tracer here matches no PC, so it writes nothing.
 
-  profile_paths_check.py GAP8SIM OUTDIR [--expect FUNCTION:CALLS:INSTRUCTIONS]... PROGRAM.elf...
+  profile_paths_check.py GAP8SIM OUTDIR [--cycles N] [--expect FUNCTION:CALLS:INSTRUCTIONS]... PROGRAM.elf...
 
 For each program: `--summary --profile-functions` both ways, the same output but the host time, and
 a function table with calls in it; each --expect names a function of the FC's table, with its calls
-and instructions, in the program after it.
+and instructions, in the program after it; --cycles N runs the programs after it for N FC cycles
+at most (a prefix of a long program: the same cut in both runs).
 """
 import os
 import re
@@ -15,8 +16,8 @@ import subprocess
 import sys
 
 
-def run(sim, elf, extra):
-    p = subprocess.run([sim, "--summary", "--profile-functions=100000", "--max-cycles", "300000000", *extra, elf],
+def run(sim, elf, cycles, extra):
+    p = subprocess.run([sim, "--summary", "--profile-functions=100000", "--max-cycles", str(cycles), *extra, elf],
                        capture_output=True, text=True, timeout=300)
     lines = [l for l in (p.stdout + p.stderr).splitlines() if not l.startswith("host time")]
     return p.returncode, lines
@@ -27,16 +28,20 @@ def main():
     os.makedirs(outdir, exist_ok=True)
     failed = False
     expects = []
+    cycles = 300000000
     while args:
         arg = args.pop(0)
+        if arg == "--cycles":
+            cycles = int(args.pop(0))
+            continue
         if arg == "--expect":
             fn, ncalls, ninstr = args.pop(0).split(":")
             expects.append((fn, int(ncalls), int(ninstr)))
             continue
         elf = arg
         name = os.path.basename(elf)
-        rc_a, a = run(sim, elf, [])
-        rc_b, b = run(sim, elf, ["--trace", os.path.join(outdir, name + ".trace"), "--trace-pc", "0:4"])
+        rc_a, a = run(sim, elf, cycles, [])
+        rc_b, b = run(sim, elf, cycles, ["--trace", os.path.join(outdir, name + ".trace"), "--trace-pc", "0:4"])
         calls = sum(1 for l in a if re.match(r"^\S+\s+[1-9]\d*\s+\d+\s+\d+\s+[\d.]+%\s+\d+$", l))
         if rc_a != rc_b or a != b:
             failed = True

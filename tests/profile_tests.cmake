@@ -32,11 +32,12 @@ add_test(NAME profile.sleep_timeline
 # The function profile from the fast loop's superblocks (the profiler alone) and from the traced
 # loop (beside a tracer) is the same, where code falls through from one function into the next
 # (workloads/profile/prof_fallthrough), with interrupt handlers, on eight cores, on the FC's loops
-# and on PULP-Dronet.
+# and on PULP-Dronet (the FC's kernel and the frame cut at a few layers, so that the sanitizers'
+# build runs it in time).
 add_test(NAME profile.functions_both_loops
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/profile_paths_check.py $<TARGET_FILE:gap8sim>
           ${CMAKE_CURRENT_BINARY_DIR}/profile_paths_check
           --expect prof_fall_a:10:20 --expect prof_fall_b:0:20 ${GAP8SIM_WORKLOADS_DIR}/profile/prof_fallthrough.elf
           ${GAP8SIM_WORKLOADS_DIR}/tests/sdk_irq.elf ${GAP8SIM_WORKLOADS_DIR}/cluster/cl_mutex.elf
-          ${GAP8SIM_WORKLOADS_DIR}/bench/fc_compute.elf ${GAP8SIM_WORKLOADS_DIR}/dronet/dronet.elf)
+          --cycles 2000000 ${GAP8SIM_WORKLOADS_DIR}/bench/fc_compute.elf ${GAP8SIM_WORKLOADS_DIR}/dronet/dronet.elf)
 set_tests_properties(profile.functions_both_loops PROPERTIES TIMEOUT 300)

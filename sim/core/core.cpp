@@ -1208,7 +1208,7 @@ template <bool kFromAccess, bool kBlocks>
 [[gnu::always_inline]] inline uint64_t Core::run_to_access_fast(uint64_t until, uint64_t access_limit) {
   if constexpr (!kBlocks) {
     if (general_entry_) [[unlikely]] {  // an observer, an IRQ line up, or not running
-      if (blocks_entry_) return run_to_access_blocks<kFromAccess>(until, access_limit);
+      if (blocks_entry_) return run_to_access_fast<kFromAccess, true>(until, access_limit);  // (a block observer)
       return run_to_access_general(until, access_limit);
     }
   }
@@ -1227,23 +1227,18 @@ template <bool kFromAccess, bool kBlocks>
         if constexpr (kFromAccess) {
           if (hart_.cycle >= until_) return;
           const uint32_t pc = hart_.pc;
-          const auto first = [&] {
-            if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
-              dispatch(*stop_slot_, *stop_sums_, pc);
-            } else {
-              const isa::DecodedInsn& d = fetch_fast(pc);
-              if (sums_ok_) [[likely]]
-                dispatch(d, code_sums_[(pc - code_base_) >> 1], pc);
-              else
-                step_inline<false>(d, pc);
-            }
-          };
-          if constexpr (kBlocks) {
-            const uint64_t before = hart_.instret;
-            first();
-            if (hart_.instret != before) block_observer_->retire_block(*this, pc, *prev_, hart_.pc, hart_.instret - before);
+          const uint64_t before = hart_.instret;  // (kBlocks)
+          if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
+            dispatch(*stop_slot_, *stop_sums_, pc);
           } else {
-            first();
+            const isa::DecodedInsn& d = fetch_fast(pc);
+            if (sums_ok_) [[likely]]
+              dispatch(d, code_sums_[(pc - code_base_) >> 1], pc);
+            else
+              step_inline<false>(d, pc);
+          }
+          if constexpr (kBlocks) {
+            if (hart_.instret != before) block_observer_->retire_block(*this, pc, *prev_, hart_.pc, hart_.instret - before);
           }
         }
         if constexpr (kBlocks)
@@ -1257,12 +1252,6 @@ template <bool kFromAccess, bool kBlocks>
   if (irq_stop_ && !stop_requested_ && state_ == CoreState::kRunning) [[unlikely]]
     return run_to_access_general(run_until_, access_limit_);
   return kNotAtAccess;
-}
-
-// run_to_access's plain entry with a block observer (blocks_entry_), out of the plain loop's way.
-template <bool kFromAccess>
-[[gnu::noinline]] uint64_t Core::run_to_access_blocks(uint64_t until, uint64_t access_limit) {
-  return run_to_access_fast<kFromAccess, true>(until, access_limit);
 }
 
 [[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {

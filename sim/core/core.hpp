@@ -230,8 +230,6 @@ class Core {
   bool functional_step_end(const isa::DecodedInsn& d);
   template <bool kFromAccess, bool kBlocks>
   uint64_t run_to_access_fast(uint64_t until, uint64_t access_limit);
-  template <bool kFromAccess>
-  uint64_t run_to_access_blocks(uint64_t until, uint64_t access_limit);
   template <bool kTrace>
   uint32_t step_inline(const isa::DecodedInsn& d, uint32_t pc);  ///< pc: hart().pc, from a register
   uint32_t issue_cost(const isa::DecodedInsn& d, uint32_t pc);

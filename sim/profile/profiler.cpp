@@ -122,6 +122,10 @@ Profiler::~Profiler() {
     for (sim::Core* c : cores_) c->set_sleep_hook({});
   soc_.cluster().dma().set_transfer_observer(nullptr);
   soc_.udma().set_transfer_observer(nullptr);
+  if (!block_caches_.empty()) {  // attach_blocks: the cores' fast loop as it was
+    for (sim::Core* c : cores_) c->set_block_observer(nullptr);
+    for (sim::DecodeCache* cache : block_caches_) cache->set_boundaries({});
+  }
 }
 
 uint64_t Profiler::now_ps(int core_index) const {
@@ -305,7 +309,10 @@ void Profiler::attach_blocks() {
       }
     }
   }
-  for (auto& [cache, slots] : sets) cache->set_boundaries(slots);
+  for (auto& [cache, slots] : sets) {
+    cache->set_boundaries(slots);
+    block_caches_.push_back(cache);
+  }
   for (sim::Core* c : cores_) c->set_block_observer(this);
 }
 

@@ -226,6 +226,7 @@ class Profiler final : public RegionListener, public sim::RetireObserver, public
   std::vector<Breakdown> total_;
   std::vector<CoreTrack> tracks_;
   std::array<uint8_t, 64> track_index_{};  ///< by hart_key
+  std::vector<sim::DecodeCache*> block_caches_;  ///< attach_blocks: the caches given boundaries
   std::vector<TimelineEvent> events_;
   std::vector<std::string> warnings_;
   std::function<DmaBytes()> dma_counters_;
