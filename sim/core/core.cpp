@@ -927,6 +927,15 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
   return run_superblock(d, b, pc);
 }
 
+// Whether the core stops in front of d, a data access at or after access_limit_ (where it stops
+// at accesses: the cluster's scheduler), with its address noted.
+[[gnu::always_inline]] inline bool Core::stops_in_front(const isa::DecodedInsn& d) {
+  if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) == 0 || hart_.cycle < access_limit_) return false;
+  at_access_ = true;
+  access_addr_ = isa::effective_address(hart_, d);
+  return true;
+}
+
 template <bool kTrace, bool kStopAtMemory>
 void Core::loop() {
   if constexpr (!kTrace) {
@@ -936,6 +945,24 @@ void Core::loop() {
       return;
     }
   }
+  step_loop<kTrace, false, kStopAtMemory>();
+}
+
+// loop() for a block observer: the superblock loop that reports each superblock, part or step
+// (kBlocks), or, where the code window has no superblocks, the step that reports each instruction.
+template <bool kStopAtMemory>
+void Core::loop_blocks() {
+  if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
+    superblock_loop<kStopAtMemory, true>();
+    return;
+  }
+  step_loop<false, true, kStopAtMemory>();
+}
+
+// The loop one instruction at a time: traced (kTrace), reporting each instruction to the block
+// observer (kBlocks), or plain.
+template <bool kTrace, bool kBlocks, bool kStopAtMemory>
+void Core::step_loop() {
   // The PC goes from one instruction to the next in a register: read back from the hart, it would
   // wait for its own store every instruction.
   uint32_t pc = hart_.pc;
@@ -946,38 +973,15 @@ void Core::loop() {
         return;
     }
     if constexpr (kStopAtMemory) {
-      if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
-        at_access_ = true;
-        access_addr_ = isa::effective_address(hart_, d);
-        return;
-      }
+      if (stops_in_front(d)) return;
     }
-    step_inline<kTrace>(d, pc);
-    pc = hart_.pc;
-  }
-}
-
-// loop() for a block observer: the superblock loop that reports each superblock, part or step
-// (kBlocks), or the step that reports each instruction where the code window has no superblocks.
-template <bool kStopAtMemory>
-void Core::loop_blocks() {
-  if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
-    superblock_loop<kStopAtMemory, true>();
-    return;
-  }
-  uint32_t pc = hart_.pc;
-  while (hart_.cycle < until_) {
-    const isa::DecodedInsn& d = fetch_fast(pc);
-    if constexpr (kStopAtMemory) {
-      if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
-        at_access_ = true;
-        access_addr_ = isa::effective_address(hart_, d);
-        return;
-      }
+    if constexpr (kBlocks) {
+      const uint64_t before = hart_.instret;
+      step_inline<false>(d, pc);
+      if (hart_.instret != before) block_observer_->retire_block(*this, pc, d, hart_.pc, 1);
+    } else {
+      step_inline<kTrace>(d, pc);
     }
-    const uint64_t before = hart_.instret;
-    step_inline<false>(d, pc);
-    if (hart_.instret != before) block_observer_->retire_block(*this, pc, d, hart_.pc, 1);
     pc = hart_.pc;
   }
 }

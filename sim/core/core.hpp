@@ -243,6 +243,9 @@ class Core {
   void superblock_loop();
   template <bool kStopAtMemory>
   void loop_blocks();
+  template <bool kTrace, bool kBlocks, bool kStopAtMemory>
+  void step_loop();
+  bool stops_in_front(const isa::DecodedInsn& d);
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access);
