@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -119,6 +120,21 @@ DecodeCache* Core::code_slot_of(uint32_t pc, uint32_t& slot) const {
   if (cache == nullptr) return nullptr;
   slot = (w->ram_offset + (pc - w->base)) / 2;
   return cache;
+}
+
+std::vector<std::pair<DecodeCache*, std::vector<uint32_t>>> Core::code_slots_of(const std::vector<Core*>& cores,
+                                                                                const std::vector<uint32_t>& pcs) {
+  std::vector<std::pair<DecodeCache*, std::vector<uint32_t>>> sets;
+  for (const Core* c : cores)
+    for (const uint32_t pc : pcs) {
+      uint32_t slot = 0;
+      DecodeCache* cache = c->code_slot_of(pc, slot);
+      if (cache == nullptr) continue;
+      auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& e) { return e.first == cache; });
+      if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
+      if (std::find(it->second.begin(), it->second.end(), slot) == it->second.end()) it->second.push_back(slot);
+    }
+  return sets;
 }
 
 // The instruction at pc has a breakpoint's entry (only with a break hook: else the entries are

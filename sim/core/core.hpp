@@ -15,6 +15,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "isa/decoder.hpp"
 #include "isa/hart.hpp"
@@ -112,8 +114,12 @@ class Core {
     breaks_armed_ = static_cast<bool>(break_hook_);
   }
   /// The decode cache and the slot index (RAM offset / 2) of the instruction at pc in this core's
-  /// view, for DecodeCache::set_breaks; nullptr where pc is no executable RAM.
+  /// view; nullptr where pc is no executable RAM.
   DecodeCache* code_slot_of(uint32_t pc, uint32_t& slot) const;
+  /// The slots of `pcs` in the views of `cores`, by decode cache (each slot once): the sets that
+  /// DecodeCache::set_breaks and set_boundaries take. PCs in no executable RAM are left out.
+  static std::vector<std::pair<DecodeCache*, std::vector<uint32_t>>> code_slots_of(const std::vector<Core*>& cores,
+                                                                                   const std::vector<uint32_t>& pcs);
   /// The instruction cache this core fetches through (nullptr: fetches cost nothing extra); each
   /// call attaches a new shortcut table to it.
   void set_icache(memory::ICache* c) {
@@ -296,14 +302,15 @@ class Core {
   bool functional_ = false;
   RetireObserver* observer_ = nullptr;
   /// observer_ != nullptr || block_observer_ != nullptr || hart_.mip != 0 || state_ != kRunning,
-  /// kept by the only writers of the four (set_observer, set_block_observer, set_irq_lines, set_state): run_to_access then takes the general entry
-  /// (which takes an interrupt if MIE is set). One test where there were three.
+  /// kept by the only writers of the four (set_observer, set_block_observer, set_irq_lines,
+  /// set_state): run_to_access then takes the general entry (which takes an interrupt if MIE is
+  /// set), or blocks_entry_'s. One test where there were four.
   bool general_entry_ = true;
   void update_entry() {
-    general_entry_ = observer_ != nullptr || block_observer_ != nullptr || hart_.mip != 0 || state_ != CoreState::kRunning;
-    blocks_entry_ = observer_ == nullptr && block_observer_ != nullptr && hart_.mip == 0 && state_ == CoreState::kRunning;
+    const bool plain = hart_.mip == 0 && state_ == CoreState::kRunning;
+    general_entry_ = observer_ != nullptr || block_observer_ != nullptr || !plain;
+    blocks_entry_ = observer_ == nullptr && block_observer_ != nullptr && plain;
   }
-
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
   uint32_t icache_line_ = ~0u;  ///< the line of the previous fetch (looked up only on a change)

@@ -98,7 +98,6 @@ class DecodeCache final : public memory::CodeObserver {
     for (const uint32_t i : breaks_) clear_sums(i, i);
     mark_breaks();
   }
-  bool has_breaks() const { return !breaks_.empty(); }
 
   /// Slots (RAM offset / 2) that no superblock runs into: each starts one (a block observer's
   /// boundaries, sim/observer.hpp: the function profiler's function starts and ends). The entries

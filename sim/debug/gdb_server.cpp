@@ -445,19 +445,11 @@ void GdbServer::resume(bool step) {
 // The breakpoints into the decode caches of the code they lie in (each core's view: a cluster
 // core's L1 alias at 0 is its own), the hook on every core.
 void GdbServer::arm_fast_breaks() {
-  std::vector<std::pair<sim::DecodeCache*, std::vector<uint32_t>>> sets;
-  for (sim::Core* c : cores_) {
+  for (sim::Core* c : cores_)
     c->set_break_hook([this](sim::Core& core, uint32_t pc) { return fast_break_hit(core, pc); });
-    for (const Breakpoint& b : breakpoints_) {
-      uint32_t slot = 0;
-      sim::DecodeCache* cache = c->code_slot_of(b.addr, slot);
-      if (cache == nullptr) continue;
-      auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& s) { return s.first == cache; });
-      if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
-      if (std::find(it->second.begin(), it->second.end(), slot) == it->second.end()) it->second.push_back(slot);
-    }
-  }
-  for (auto& [cache, slots] : sets) {
+  std::vector<uint32_t> pcs;
+  for (const Breakpoint& b : breakpoints_) pcs.push_back(b.addr);
+  for (auto& [cache, slots] : sim::Core::code_slots_of(cores_, pcs)) {
     cache->set_breaks(std::move(slots));
     break_caches_.push_back(cache);
   }

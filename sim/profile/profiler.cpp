@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/core/timing.hpp"
 #include "sim/error.hpp"
@@ -296,20 +296,14 @@ void Profiler::retire_block(const sim::Core& c, uint32_t first_pc, const isa::De
 // instructions of a block lie in the function of its first; calls, returns, tail calls and mret
 // are last instructions. So a block is accounted as its instructions one by one would be.
 void Profiler::attach_blocks() {
-  std::vector<std::pair<sim::DecodeCache*, std::vector<uint32_t>>> sets;
-  for (sim::Core* c : cores_) {
-    for (const sim::Symbol& sym : symbols_.symbols()) {
-      for (const uint32_t addr : {sym.addr, sym.addr + sym.size}) {
-        uint32_t slot = 0;
-        sim::DecodeCache* cache = c->code_slot_of(addr, slot);
-        if (cache == nullptr) continue;
-        auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& e) { return e.first == cache; });
-        if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
-        it->second.push_back(slot);
-      }
-    }
+  std::vector<uint32_t> pcs;
+  for (const sim::Symbol& sym : symbols_.symbols()) {
+    pcs.push_back(sym.addr);
+    pcs.push_back(sym.addr + sym.size);
   }
-  for (auto& [cache, slots] : sets) {
+  std::sort(pcs.begin(), pcs.end());
+  pcs.erase(std::unique(pcs.begin(), pcs.end()), pcs.end());
+  for (auto& [cache, slots] : sim::Core::code_slots_of(cores_, pcs)) {
     cache->set_boundaries(slots);
     block_caches_.push_back(cache);
   }

@@ -273,9 +273,7 @@ Hits run_with_breaks(const std::string& elf, const std::vector<uint32_t>& pcs, b
   hits.at.resize(cores.size());
   CheckedBreaks checked(soc, pcs, hits);
   std::vector<std::pair<uint32_t, uint64_t>> last_hit(cores.size(), {1, 0});
-  std::vector<sim::DecodeCache*> caches;
   if (fast) {
-    std::vector<std::pair<sim::DecodeCache*, std::vector<uint32_t>>> sets;
     for (sim::Core* c : cores) {
       c->set_break_hook([&](sim::Core& core, uint32_t pc) {
         const size_t i = index_of(cores, core);
@@ -286,16 +284,8 @@ Hits run_with_breaks(const std::string& elf, const std::vector<uint32_t>& pcs, b
         soc.debug_break(core);
         return true;
       });
-      for (uint32_t pc : pcs) {
-        uint32_t slot = 0;
-        sim::DecodeCache* cache = c->code_slot_of(pc, slot);
-        if (cache == nullptr) continue;
-        auto it = std::find_if(sets.begin(), sets.end(), [&](const auto& e) { return e.first == cache; });
-        if (it == sets.end()) it = sets.insert(sets.end(), {cache, {}});
-        if (std::find(it->second.begin(), it->second.end(), slot) == it->second.end()) it->second.push_back(slot);
-      }
     }
-    for (auto& [cache, slots] : sets) cache->set_breaks(slots);
+    for (auto& [cache, slots] : sim::Core::code_slots_of(cores, pcs)) cache->set_breaks(slots);
   } else {
     soc.set_observer(&checked);
   }
