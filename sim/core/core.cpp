@@ -137,11 +137,11 @@ std::vector<std::pair<DecodeCache*, std::vector<uint32_t>>> Core::code_slots_of(
   return sets;
 }
 
-// The instruction at pc has a breakpoint's entry (only with a break hook: else the entries are
-// cleared): whether the core stops in front of it. It stops with nothing of the instruction done,
-// the PC on it, as the observer's check after the instruction before leaves it.
+// The instruction at pc has a breakpoint's entry: whether the core stops in front of it (never
+// without a break hook). It stops with nothing of the instruction done, the PC on it, as the
+// observer's check after the instruction before leaves it.
 [[gnu::noinline, gnu::cold]] bool Core::break_hit(uint32_t pc) {
-  if (!breaks_armed_ || !break_hook_(*this, pc)) return false;
+  if (!break_hook_ || !break_hook_(*this, pc)) return false;
   hart_.pc = pc;
   return true;
 }
@@ -952,6 +952,13 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
   return true;
 }
 
+// The instructions retired since the retired count was `before` (none: nothing to report), from
+// first_pc to `last`, which went on to next_pc, to the block observer.
+[[gnu::always_inline]] inline void Core::report_block(uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc,
+                                                     uint64_t before) {
+  if (hart_.instret != before) block_observer_->retire_block(*this, first_pc, last, next_pc, hart_.instret - before);
+}
+
 template <bool kTrace, bool kStopAtMemory>
 void Core::loop() {
   if constexpr (!kTrace) {
@@ -985,7 +992,7 @@ void Core::step_loop() {
   while (hart_.cycle < until_) {
     const isa::DecodedInsn& d = fetch_fast(pc);
     if constexpr (!kTrace) {
-      if (breaks_armed_ && at_break(pc)) [[unlikely]]
+      if (break_hook_ && at_break(pc)) [[unlikely]]
         return;
     }
     if constexpr (kStopAtMemory) {
@@ -994,7 +1001,7 @@ void Core::step_loop() {
     if constexpr (kBlocks) {
       const uint64_t before = hart_.instret;
       step_inline<false>(d, pc);
-      if (hart_.instret != before) block_observer_->retire_block(*this, pc, d, hart_.pc, 1);
+      report_block(pc, d, hart_.pc, before);
     } else {
       step_inline<kTrace>(d, pc);
     }
@@ -1035,9 +1042,7 @@ template <bool kStopAtMemory, bool kBlocks>
         return;
     }
     if constexpr (kStopAtMemory) {
-      if ((d.tags & (isa::tag::kLoad | isa::tag::kStore)) && hart_.cycle >= access_limit_) {
-        at_access_ = true;
-        access_addr_ = isa::effective_address(hart_, d);
+      if (stops_in_front(d)) {
         stop_pc_ = pc;
         stop_slot_ = &d;
         stop_sums_ = &b;
@@ -1047,7 +1052,7 @@ template <bool kStopAtMemory, bool kBlocks>
     if constexpr (kBlocks) {
       const uint64_t before = hart_.instret;
       const uint32_t next = dispatch(d, b, pc);
-      if (hart_.instret != before) block_observer_->retire_block(*this, pc, *prev_, next, hart_.instret - before);
+      report_block(pc, *prev_, next, before);
       pc = next;
       continue;
     }
@@ -1257,9 +1262,7 @@ template <bool kFromAccess, bool kBlocks>
             else
               step_inline<false>(d, pc);
           }
-          if constexpr (kBlocks) {
-            if (hart_.instret != before) block_observer_->retire_block(*this, pc, *prev_, hart_.pc, hart_.instret - before);
-          }
+          if constexpr (kBlocks) report_block(pc, *prev_, hart_.pc, before);
         }
         if constexpr (kBlocks)
           loop_blocks<true>();

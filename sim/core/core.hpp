@@ -107,12 +107,9 @@ class Core {
   /// A debugger's breakpoints in the loops without an observer: where the core reaches an
   /// instruction whose superblock entry is a breakpoint (DecodeCache::set_breaks), before anything
   /// of it happens, it calls `hook(core, pc)`; true stops the core there (the hook has called
-  /// request_stop), false steps the instruction as usual. nullptr: no breakpoints (the entries are
-  /// then cleared too). The functional mode's loop does not look at breakpoints.
-  void set_break_hook(std::function<bool(Core&, uint32_t pc)> hook) {
-    break_hook_ = std::move(hook);
-    breaks_armed_ = static_cast<bool>(break_hook_);
-  }
+  /// request_stop), false steps the instruction as usual. nullptr: the core never stops there (the
+  /// caller clears the entries). The functional mode's loop does not look at breakpoints.
+  void set_break_hook(std::function<bool(Core&, uint32_t pc)> hook) { break_hook_ = std::move(hook); }
   /// The decode cache and the slot index (RAM offset / 2) of the instruction at pc in this core's
   /// view; nullptr where pc is no executable RAM.
   DecodeCache* code_slot_of(uint32_t pc, uint32_t& slot) const;
@@ -252,6 +249,7 @@ class Core {
   template <bool kTrace, bool kBlocks, bool kStopAtMemory>
   void step_loop();
   bool stops_in_front(const isa::DecodedInsn& d);
+  void report_block(uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc, uint64_t before);
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc, bool may_access);
@@ -329,7 +327,6 @@ class Core {
   bool irq_stop_ = false;        ///< run()'s loop was cut short for an interrupt
   bool stop_requested_ = false;  ///< request_stop() was called during run()
   std::function<bool(Core&, uint32_t)> break_hook_;  ///< set_break_hook
-  bool breaks_armed_ = false;                         ///< break_hook_ is set
 
   // Current code window: [code_base_, code_base_ + code_size_) maps onto code_slots_.
   uint32_t code_base_ = 0;

@@ -8,10 +8,11 @@
 // illegal word, which the core steps one at a time), before an instruction that reads the PC
 // (tag::kReadsPc), after the end of a hardware loop armed when it is summed, before a debugger's
 // breakpoint (kBreak) and a block observer's boundary (DecodeCache::set_breaks, set_boundaries),
-// and before it would span more than kMaxBytes. Each instruction in it is an entry point: its entry holds the sums from
-// it to the end, and the sums of a part are the difference of two entries. A superblock summed from
-// an entry point that reaches an instruction already summed continues that one's superblock (so all
-// the entries of one superblock share its end), unless the two together would span too much.
+// and before it would span more than kMaxBytes. Each instruction in it is an entry point: its entry
+// holds the sums from it to the end, and the sums of a part are the difference of two entries. A
+// superblock summed from an entry point that reaches an instruction already summed continues that
+// one's superblock (so all the entries of one superblock share its end), unless the two together
+// would span too much.
 //
 // Entries sit beside the decode cache's slots, one per halfword (sim/core/decode_cache.hpp); a store
 // into code clears those from kMaxBytes before it to the instruction after it.

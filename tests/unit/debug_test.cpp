@@ -303,8 +303,8 @@ Hits run_with_breaks(const std::string& elf, const std::vector<uint32_t>& pcs, b
 TEST_P(DebugBreakResumes, FastLoopBreakpointsStopWhereTheCheckedLoopStops) {
   std::string elf = std::string(GAP8SIM_WORKLOADS_DIR) + "/" + GetParam();
   ASSERT_TRUE(std::filesystem::exists(elf)) << elf << " not built";
-  // The PCs the cluster's cores run, by how often: breakpoints at the most frequent (inner loops),
-  // at the median and at rare ones.
+  // The PCs the cores run, by how often: breakpoints at the most frequent (inner loops), at the
+  // median and at rare ones.
   std::map<uint32_t, uint64_t> runs;
   {
     class Pcs final : public sim::RetireObserver {
