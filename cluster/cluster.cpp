@@ -459,11 +459,11 @@ uint64_t Cluster::run_until(uint64_t until) {
   if (!resume_interrupted(until)) return now_;
   while (!stop_) {
     if (!run_waiting_cores(until)) return now_;
-    // The common round: only cores at accesses, all within the calendar's wheel, no DMA transfer and
-    // no FC request (then r.dma_at and r.ext_at stay UINT64_MAX).
-    const bool cores_only = (need_ | cal_.far) == 0 && !ext_.pending && !dma_.busy();
     Round r = cal_.earliest(now_);
-    if (cores_only) [[likely]] {
+    if ((need_ | cal_.far) == 0 && !ext_.pending && !dma_.busy()) [[likely]] {
+      // The common round: only cores at accesses, all within the calendar's wheel (r.slot is
+      // first's), no DMA transfer and no FC request (r.dma_at and r.ext_at stay UINT64_MAX). Its own
+      // copy of the round's steps, with those terms known.
       if (r.first >= stop_at) [[unlikely]] {
         if (r.first < until) {  // the pause
           paused_ = true;
@@ -472,15 +472,22 @@ uint64_t Cluster::run_until(uint64_t until) {
         if (cal_.members != 0) now_ = until;  // (first is UINT64_MAX when the calendar is empty)
         break;
       }
-    } else {
-      const Outcome o = other_requesters(r, until);
-      if (o == Outcome::kEnd) break;
-      if (o == Outcome::kReturn) return now_;
-      if (o == Outcome::kNext) continue;
-      if (o == Outcome::kPause) {
-        paused_ = true;
+      now_ = r.first;
+      cal_.take_slot(r.slot);  // the cores of `first` leave the calendar; their runs file them again
+      if ((r.tied & (r.tied - 1)) == 0) {
+        if (!lone_round(r, until, stop_at)) return now_;
+      } else if (!group_round(r, true, until)) {
         return now_;
       }
+      continue;
+    }
+    const Outcome o = other_requesters(r, until);
+    if (o == Outcome::kEnd) break;
+    if (o == Outcome::kReturn) return now_;
+    if (o == Outcome::kNext) continue;
+    if (o == Outcome::kPause) {
+      paused_ = true;
+      return now_;
     }
     now_ = r.first;
     // The cores of `first` leave the calendar; their runs (or stalls) file them again.
@@ -492,7 +499,7 @@ uint64_t Cluster::run_until(uint64_t until) {
       if (!lone_round(r, until, stop_at)) return now_;
       continue;
     }
-    if (!group_round(r, cores_only, until)) return now_;
+    if (!group_round(r, false, until)) return now_;
   }
   return now_;
 }
