@@ -18,12 +18,15 @@ out=${1:-build/pgo}
 rel=${2:-build/release}
 [ -x "$rel/gap8sim" ] || { echo "build_pgo: no $rel/gap8sim: build the release preset first" >&2; exit 66; }
 # The training set: the benchmark suite's programs (FC, 8 contending cores, cluster DMA) and the
-# PULP-Dronet frame, each with the cycle limit its benchmark uses (0: run to its end).
+# PULP-Dronet frame, each with the cycle limit its benchmark uses (0: run to its end), then shorter
+# runs of the traced loop and of the function profile: a program, its limit, gap8sim's options.
 training=(
   "bench/fc_compute.elf 20000000"
   "bench/cl_compute.elf 600000"
   "bench/cl_dma.elf 0"
   "dronet/dronet.elf 0"
+  "bench/cl_compute.elf 100000 --trace /dev/null --trace-pc 0:4"
+  "bench/cl_dma.elf 0 --profile-functions=5"
 )
 for t in "${training[@]}"; do
   set -- $t
@@ -41,8 +44,10 @@ run_each() {  # run_each GAP8SIM: the summary of each training program, one afte
     [ "$2" -ne 0 ] && limit=(--max-cycles "$2")
     # Exit 124 is the cycle limit asked for; anything else but 0 is an error.
     local summary rc=0
-    summary=$("$GAP8SIM" --summary "${limit[@]}" "$rel/workloads/$1" 2>/dev/null) || rc=$?
-    [ "$rc" -eq 0 ] || [ "$rc" -eq 124 ] || { echo "build_pgo: $GAP8SIM failed on $1 (exit $rc)" >&2; return 1; }
+    local elf=$1
+    shift 2
+    summary=$("$GAP8SIM" --summary "${limit[@]}" "$@" "$rel/workloads/$elf" 2>/dev/null) || rc=$?
+    [ "$rc" -eq 0 ] || [ "$rc" -eq 124 ] || { echo "build_pgo: $GAP8SIM failed on $elf (exit $rc)" >&2; return 1; }
     grep -v '^host time' <<<"$summary"
   done
 }
