@@ -10,8 +10,7 @@
 # whose gap8sim the result is checked against: build it first (`cmake --preset release && cmake
 # --build --preset release`). Leaves BUILD_DIR/gap8sim and BUILD_DIR/tools/bench/gap8sim-bench.
 #
-# Train again after changing the sources: a profile from other sources is partly ignored (GCC warns
-# that it does not match).
+# Each run trains afresh, on the sources as they are: run it again after changing them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/pgo}
@@ -61,8 +60,11 @@ GAP8SIM=$out/gap8sim run_each >/dev/null
 echo "build_pgo: 3/3 the build with the profile"
 configure "-fprofile-use=$profile -fprofile-partial-training -Wno-missing-profile"
 cmake --build "$out" -j2 --target gap8sim gap8sim-bench
-# The same simulated results as the plain build, program by program (the host time aside).
-if ! diff <(GAP8SIM=$rel/gap8sim run_each) <(GAP8SIM=$out/gap8sim run_each) >/dev/null; then
+# The same simulated results as the plain build, program by program (the host time aside); a run
+# that fails ends the script here.
+expected=$(GAP8SIM=$rel/gap8sim run_each)
+got=$(GAP8SIM=$out/gap8sim run_each)
+if [ "$got" != "$expected" ]; then
   echo "build_pgo: $out/gap8sim does not give the summaries of $rel/gap8sim" >&2
   exit 1
 fi
