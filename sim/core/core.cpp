@@ -959,27 +959,20 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
   if (hart_.instret != before) block_observer_->retire_block(*this, first_pc, last, next_pc, hart_.instret - before);
 }
 
-template <bool kTrace, bool kStopAtMemory>
+// The core's loop: by superblocks where the code window has them, else one instruction at a time;
+// traced (kTrace: every instruction to the observer, one at a time), reporting each superblock,
+// part or step to the block observer (kBlocks), or plain.
+template <bool kTrace, bool kBlocks, bool kStopAtMemory>
 void Core::loop() {
+  static_assert(!(kTrace && kBlocks), "one observer at a time");
   if constexpr (!kTrace) {
     // (sums_ok_ is that of the current code window; outside it, superblock_loop finds the window)
     if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
-      superblock_loop<kStopAtMemory, false>();
+      superblock_loop<kStopAtMemory, kBlocks>();
       return;
     }
   }
-  step_loop<kTrace, false, kStopAtMemory>();
-}
-
-// loop() for a block observer: the superblock loop that reports each superblock, part or step
-// (kBlocks), or, where the code window has no superblocks, the step that reports each instruction.
-template <bool kStopAtMemory>
-void Core::loop_blocks() {
-  if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
-    superblock_loop<kStopAtMemory, true>();
-    return;
-  }
-  step_loop<false, true, kStopAtMemory>();
+  step_loop<kTrace, kBlocks, kStopAtMemory>();
 }
 
 // The loop one instruction at a time: traced (kTrace), reporting each instruction to the block
@@ -1019,12 +1012,8 @@ template <bool kStopAtMemory, bool kBlocks>
     const uint32_t off = pc - code_base_;
     if (off >= code_size_) [[unlikely]] {
       fetch_slow(pc);  // decodes it and moves to its window
-      if (!sums_ok_) [[unlikely]] {
-        if constexpr (kBlocks)
-          return loop_blocks<kStopAtMemory>();
-        else
-          return loop<false, kStopAtMemory>();
-      }
+      if (!sums_ok_) [[unlikely]]
+        return loop<false, kBlocks, kStopAtMemory>();
       continue;
     }
     const isa::DecodedInsn& d = code_slots_[off >> 1];
@@ -1208,11 +1197,11 @@ uint64_t Core::run(uint64_t until, bool stop_at_memory, uint64_t access_limit) {
       if (functional_) [[unlikely]]
         observer_ != nullptr ? loop_functional<true>() : loop_functional<false>();
       else if (observer_ != nullptr)
-        stop_at_memory ? loop<true, true>() : loop<true, false>();
+        stop_at_memory ? loop<true, false, true>() : loop<true, false, false>();
       else if (block_observer_ != nullptr)
-        stop_at_memory ? loop_blocks<true>() : loop_blocks<false>();
+        stop_at_memory ? loop<false, true, true>() : loop<false, true, false>();
       else
-        stop_at_memory ? loop<false, true>() : loop<false, false>();
+        stop_at_memory ? loop<false, false, true>() : loop<false, false, false>();
     });
     if (!done) continue;
     // The loop was cut short for an interrupt alone: take it and go on to `until`.
@@ -1264,10 +1253,7 @@ template <bool kFromAccess, bool kBlocks>
           }
           if constexpr (kBlocks) report_block(pc, *prev_, hart_.pc, before);
         }
-        if constexpr (kBlocks)
-          loop_blocks<true>();
-        else
-          loop<false, true>();
+        loop<false, kBlocks, true>();
       })) [[unlikely]]
     return run_to_access_general(run_until_, access_limit_);
   if (at_access_) [[likely]]
@@ -1294,11 +1280,11 @@ void Core::sleep_until(uint64_t cycle) {
   }
 }
 
-template void Core::loop<true, true>();
-template void Core::loop<true, false>();
-template void Core::loop<false, true>();
-template void Core::loop<false, false>();
-template void Core::loop_blocks<true>();
-template void Core::loop_blocks<false>();
+template void Core::loop<true, false, true>();
+template void Core::loop<true, false, false>();
+template void Core::loop<false, true, true>();
+template void Core::loop<false, true, false>();
+template void Core::loop<false, false, true>();
+template void Core::loop<false, false, false>();
 
 }  // namespace gap8::sim

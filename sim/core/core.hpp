@@ -226,7 +226,7 @@ class Core {
   const isa::DecodedInsn& fetch(uint32_t pc);
 
  private:
-  template <bool kTrace, bool kStopAtMemory>
+  template <bool kTrace, bool kBlocks, bool kStopAtMemory>
   void loop();
   template <bool kTrace>
   void loop_functional();
@@ -244,8 +244,6 @@ class Core {
   // Superblocks (sim/core/superblock.hpp).
   template <bool kStopAtMemory, bool kBlocks>
   void superblock_loop();
-  template <bool kStopAtMemory>
-  void loop_blocks();
   template <bool kTrace, bool kBlocks, bool kStopAtMemory>
   void step_loop();
   bool stops_in_front(const isa::DecodedInsn& d);
