@@ -106,6 +106,7 @@ add_library(libgap8sim STATIC
   sim/debug/target_description.cpp
   sim/elf_loader.cpp
   sim/file_io.cpp
+  sim/power/decimal.cpp
   sim/power/operating_point.cpp
   sim/power/power_meter.cpp
   sim/power/power_model.cpp

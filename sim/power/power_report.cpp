@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <climits>
 #include <cmath>
 #include <map>
 #include <set>
 
+#include "sim/power/decimal.hpp"
 #include "sim/power/operating_point.hpp"
 #include "sim/profile/html_report.hpp"
 #include "sim/version.hpp"
@@ -97,17 +97,6 @@ class RegionAt {
   std::vector<Track> cores_;
   const std::string none_;
 };
-
-// printf's %.9g and %.6f (as fmt's {:.9g} and {:.6f}) without a format string read per number: a
-// waveform holds millions of them.
-void append_g9(std::string& s, double v) {
-  char b[40];
-  s.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::general, 9).ptr);
-}
-void append_f6(std::string& s, double v) {
-  char b[400];  // (a double's whole digits, 309 at most, and the six decimals)
-  s.append(b, std::to_chars(b, b + sizeof b, v, std::chars_format::fixed, 6).ptr);
-}
 
 std::string vcd_id(size_t i) {
   std::string s;
@@ -359,19 +348,19 @@ std::string waveform_csv(const PowerMeter& m) {
   RegionAt region_at(m);
   for (const auto& b : m.bins()) {
     double dt = static_cast<double>(b.t1_ps - b.t0_ps) * 1e-12;
-    append_f6(s, static_cast<double>(b.t0_ps) * 1e-6);
+    append_fixed6(s, static_cast<double>(b.t0_ps) * 1e-6);
     s += ',';
-    append_f6(s, dt * 1e6);
+    append_fixed6(s, dt * 1e6);
     double total = 0;
     for (double j : b.joules) total += j;
     for (Domain d : ds) {
       s += ',';
-      append_g9(s, mw(b.joules[d], dt));
+      append_general9(s, mw(b.joules[d], dt));
     }
     s += ',';
-    append_g9(s, mw(b.joules[kSoc] + b.joules[kCluster], dt));
+    append_general9(s, mw(b.joules[kSoc] + b.joules[kCluster], dt));
     s += ',';
-    append_g9(s, mw(total, dt));
+    append_general9(s, mw(total, dt));
     s += ',';
     s += region_at(b.t0_ps);
     s += '\n';
@@ -438,14 +427,14 @@ std::string waveform_vcd(const PowerMeter& m, const std::string& program) {
     size_t i = 0;
     for (Domain d : ds) {
       s += 'r';
-      append_g9(s, mw(b.joules[d], dt));
+      append_general9(s, mw(b.joules[d], dt));
       s += ' ';
       s += ids[i++];
       s += '\n';
     }
     for (double j : b.joules) total += j;
     s += 'r';
-    append_g9(s, mw(total, dt));
+    append_general9(s, mw(total, dt));
     s += ' ';
     s += ids[i];
     s += '\n';
