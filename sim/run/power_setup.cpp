@@ -69,13 +69,14 @@ void PowerSetup::finish(const std::string& program, std::vector<std::string>& wa
     warnings.push_back("power: the program never marked '" + spec_.window + "': the figures cover the whole run");
   power::PowerSummaryOptions o{spec_.frames_chosen() ? spec_.frames : 0, warnings_};
   if (spec_.table) text += power::power_table(*meter_, o);
-  auto write = [&](const std::string& path, const std::string& content, const char* what) {
+  // Each file's text is made only where it is written.
+  auto write = [&](const std::string& path, const auto& content, const char* what) {
     if (path.empty()) return;
-    if (std::string e = sim::write_file(path, content, what); !e.empty()) output_errors.push_back(e);
+    if (std::string e = sim::write_file(path, content(), what); !e.empty()) output_errors.push_back(e);
   };
-  write(spec_.csv, power::waveform_csv(*meter_), "power CSV");
-  write(spec_.vcd, power::waveform_vcd(*meter_, program), "power VCD");
-  write(spec_.html, power::waveform_html(*meter_, program), "power HTML");
+  write(spec_.csv, [&] { return power::waveform_csv(*meter_); }, "power CSV");
+  write(spec_.vcd, [&] { return power::waveform_vcd(*meter_, program); }, "power VCD");
+  write(spec_.html, [&] { return power::waveform_html(*meter_, program); }, "power HTML");
 }
 
 void PowerSetup::add_to_report(profile::Json& report) const {
