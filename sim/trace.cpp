@@ -85,6 +85,18 @@ Tracer::Tracer(std::FILE* out, const SymbolTable* symbols, TraceFilter filter)
 
 bool Tracer::may_trace(const Core& core) const { return filter_.admits_core(core.name()); }
 
+void Tracer::gate(const std::vector<Core*>& cores) const {
+  if (filter_.pcs.empty()) return;
+  std::vector<Core::PcRange> ranges;
+  std::vector<uint32_t> starts;
+  for (const TraceFilter::Range& r : filter_.pcs) {
+    ranges.push_back({r.lo, r.hi});
+    if (r.lo <= UINT32_MAX) starts.push_back(static_cast<uint32_t>(r.lo));
+  }
+  for (Core* c : cores) c->set_observer_gate(this, ranges);
+  for (auto& [cache, slots] : Core::code_slots_of(cores, starts)) cache->set_boundaries(slots);
+}
+
 bool Tracer::wanted(const Core& core, uint32_t pc, uint64_t start) const {
   if (start < filter_.cycle_lo || start >= filter_.cycle_hi) return false;
   if (!filter_.admits_core(core.name())) return false;

@@ -56,6 +56,10 @@ class Tracer final : public RetireObserver {
   uint64_t lines() const { return lines_; }
   /// Whether the filter lets any instruction of this core through (its core names alone).
   bool may_trace(const Core& core) const;
+  /// Where the filter has PC ranges (--trace-pc, --trace-symbol): gives `cores`, whose observer is
+  /// this tracer, those ranges as their observer gate, so that they run as superblocks outside
+  /// them, and makes each range's start a superblock boundary (Core::set_observer_gate).
+  void gate(const std::vector<Core*>& cores) const;
 
  private:
   bool wanted(const Core& core, uint32_t pc, uint64_t start) const;

@@ -965,10 +965,15 @@ uint32_t Core::iterate_loop(uint32_t target, const Superblock& lb, uint32_t lpc,
 template <bool kTrace, bool kBlocks, bool kStopAtMemory>
 void Core::loop() {
   static_assert(!(kTrace && kBlocks), "one observer at a time");
+  // (sums_ok_ is that of the current code window; outside it, superblock_loop finds the window)
   if constexpr (!kTrace) {
-    // (sums_ok_ is that of the current code window; outside it, superblock_loop finds the window)
     if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
-      superblock_loop<kStopAtMemory, kBlocks>();
+      superblock_loop<kStopAtMemory, kBlocks, false>();
+      return;
+    }
+  } else {
+    if (gate_for_ != nullptr && gate_for_ == observer_ && (sums_ok_ || hart_.pc - code_base_ >= code_size_)) {
+      superblock_loop<kStopAtMemory, false, true>();
       return;
     }
   }
@@ -1004,8 +1009,9 @@ void Core::step_loop() {
 
 // loop() by superblocks: the same stops (until_, a data access at or after access_limit_), a
 // superblock at a time. kBlocks: each superblock, part or step is reported to the block observer,
-// and no loop runs in place (each pass is reported).
-template <bool kStopAtMemory, bool kBlocks>
+// and no loop runs in place (each pass is reported). kGated: the observer's gate (set_observer_gate)
+// is on, so an instruction in its ranges is stepped with the observer, and no loop runs in place.
+template <bool kStopAtMemory, bool kBlocks, bool kGated>
 [[gnu::always_inline]] inline void Core::superblock_loop() {
   uint32_t pc = hart_.pc;
   while (hart_.cycle < until_) {
@@ -1013,7 +1019,7 @@ template <bool kStopAtMemory, bool kBlocks>
     if (off >= code_size_) [[unlikely]] {
       fetch_slow(pc);  // decodes it and moves to its window
       if (!sums_ok_) [[unlikely]]
-        return loop<false, kBlocks, kStopAtMemory>();
+        return loop<kGated, kBlocks, kStopAtMemory>();
       continue;
     }
     const isa::DecodedInsn& d = code_slots_[off >> 1];
@@ -1043,6 +1049,15 @@ template <bool kStopAtMemory, bool kBlocks>
       const uint32_t next = dispatch(d, b, pc);
       report_block(pc, *prev_, next, before);
       pc = next;
+      continue;
+    }
+    if constexpr (kGated) {
+      if (in_gate(pc)) {
+        step_inline<true>(d, pc);
+        pc = hart_.pc;
+      } else {
+        pc = dispatch(d, b, pc);
+      }
       continue;
     }
     const uint32_t next = dispatch(d, b, pc);
@@ -1218,11 +1233,12 @@ uint64_t Core::run_to_access_general(uint64_t until, uint64_t access_limit) {
   return at_access_ && state_ == CoreState::kRunning ? hart_.cycle : kNotAtAccess;
 }
 
-template <bool kFromAccess, bool kBlocks>
+template <bool kFromAccess, bool kBlocks, bool kGated>
 [[gnu::always_inline]] inline uint64_t Core::run_to_access_fast(uint64_t until, uint64_t access_limit) {
-  if constexpr (!kBlocks) {
+  if constexpr (!kBlocks && !kGated) {
     if (general_entry_) [[unlikely]] {  // an observer, an IRQ line up, or not running
-      if (blocks_entry_) return run_to_access_fast<kFromAccess, true>(until, access_limit);  // (a block observer)
+      if (blocks_entry_) return run_to_access_fast<kFromAccess, true, false>(until, access_limit);  // (a block observer)
+      if (gated_entry_) return run_to_access_fast<kFromAccess, false, true>(until, access_limit);  // (a gated observer)
       return run_to_access_general(until, access_limit);
     }
   }
@@ -1242,7 +1258,9 @@ template <bool kFromAccess, bool kBlocks>
           if (hart_.cycle >= until_) return;
           const uint32_t pc = hart_.pc;
           const uint64_t before = hart_.instret;  // (kBlocks)
-          if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
+          if (kGated && in_gate(pc)) {
+            step_inline<true>(fetch_fast(pc), pc);
+          } else if (pc == stop_pc_ && stop_slot_->exec != nullptr) [[likely]] {  // (sums_ok_: the window's)
             dispatch(*stop_slot_, *stop_sums_, pc);
           } else {
             const isa::DecodedInsn& d = fetch_fast(pc);
@@ -1253,7 +1271,7 @@ template <bool kFromAccess, bool kBlocks>
           }
           if constexpr (kBlocks) report_block(pc, *prev_, hart_.pc, before);
         }
-        loop<false, kBlocks, true>();
+        loop<kGated, kBlocks, true>();
       })) [[unlikely]]
     return run_to_access_general(run_until_, access_limit_);
   if (at_access_) [[likely]]
@@ -1264,11 +1282,11 @@ template <bool kFromAccess, bool kBlocks>
 }
 
 [[gnu::flatten]] uint64_t Core::run_to_access(uint64_t until, uint64_t access_limit) {
-  return run_to_access_fast<false, false>(until, access_limit);
+  return run_to_access_fast<false, false, false>(until, access_limit);
 }
 
 [[gnu::flatten]] uint64_t Core::run_from_access(uint64_t until, uint64_t access_limit) {
-  return run_to_access_fast<true, false>(until, access_limit);
+  return run_to_access_fast<true, false, false>(until, access_limit);
 }
 
 void Core::sleep_until(uint64_t cycle) {

@@ -97,6 +97,20 @@ class Core {
     observer_ = o;
     update_entry();
   }
+  /// A PC range [lo, hi).
+  struct PcRange {
+    uint64_t lo, hi;
+  };
+  /// A gate for observer `o` (a trace of some functions or addresses, sim/trace.hpp): while `o` is
+  /// this core's observer, only the instructions whose PC lies in one of `ranges` are stepped and
+  /// reported to it, and the others run as superblocks (no loop runs in place). The caller makes
+  /// each range's start a boundary of the decode cache that holds it (DecodeCache::set_boundaries),
+  /// so that no superblock runs into a range. Empty ranges: no gate, every instruction is reported.
+  void set_observer_gate(const RetireObserver* o, std::vector<PcRange> ranges) {
+    gate_ = std::move(ranges);
+    gate_for_ = gate_.empty() ? nullptr : o;
+    update_entry();
+  }
   /// An observer of runs of retired instructions (sim/observer.hpp): the superblock loop calls it
   /// after each superblock, part or step, without loops run in place. An observer of every
   /// instruction (set_observer) takes precedence, and the functional mode calls neither.
@@ -231,7 +245,7 @@ class Core {
   template <bool kTrace>
   void loop_functional();
   bool functional_step_end(const isa::DecodedInsn& d);
-  template <bool kFromAccess, bool kBlocks>
+  template <bool kFromAccess, bool kBlocks, bool kGated>
   uint64_t run_to_access_fast(uint64_t until, uint64_t access_limit);
   template <bool kTrace>
   uint32_t step_inline(const isa::DecodedInsn& d, uint32_t pc);  ///< pc: hart().pc, from a register
@@ -242,11 +256,16 @@ class Core {
   template <bool kTrace>
   void retire(const isa::DecodedInsn& d, uint32_t pc, uint32_t next, uint32_t cost);
   // Superblocks (sim/core/superblock.hpp).
-  template <bool kStopAtMemory, bool kBlocks>
+  template <bool kStopAtMemory, bool kBlocks, bool kGated>
   void superblock_loop();
   template <bool kTrace, bool kBlocks, bool kStopAtMemory>
   void step_loop();
   bool stops_in_front(const isa::DecodedInsn& d);
+  bool in_gate(uint32_t pc) const {
+    for (const PcRange& r : gate_)
+      if (pc >= r.lo && pc < r.hi) return true;
+    return false;
+  }
   void report_block(uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc, uint64_t before);
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
@@ -297,15 +316,19 @@ class Core {
   CoreState state_ = CoreState::kOff;
   bool functional_ = false;
   RetireObserver* observer_ = nullptr;
+  std::vector<PcRange> gate_;              ///< set_observer_gate
+  const RetireObserver* gate_for_ = nullptr;  ///< the observer the gate is for (nullptr: none)
   /// observer_ != nullptr || block_observer_ != nullptr || hart_.mip != 0 || state_ != kRunning,
   /// kept by the only writers of the four (set_observer, set_block_observer, set_irq_lines,
-  /// set_state): run_to_access then takes the general entry (which takes an interrupt if MIE is
-  /// set), or blocks_entry_'s. One test where there were four.
+  /// set_state, and set_observer_gate for gated_entry_): run_to_access then takes the general entry
+  /// (which takes an interrupt if MIE is set), or blocks_entry_'s or gated_entry_'s. One test where
+  /// there were four.
   bool general_entry_ = true;
   void update_entry() {
     const bool plain = hart_.mip == 0 && state_ == CoreState::kRunning;
     general_entry_ = observer_ != nullptr || block_observer_ != nullptr || !plain;
     blocks_entry_ = observer_ == nullptr && block_observer_ != nullptr && plain;
+    gated_entry_ = observer_ != nullptr && observer_ == gate_for_ && block_observer_ == nullptr && plain;
   }
   memory::ICache* icache_ = nullptr;
   unsigned icache_shift_ = 31;  ///< icache_->line_shift(), kept here (one load less per fetch); 31 without one
@@ -361,6 +384,9 @@ class Core {
   /// Of the general entries, the one that is the plain loop with a block observer: run_to_access
   /// takes the plain entry's path with the observer's loop.
   bool blocks_entry_ = false;
+  /// Of the general entries, the one that is the plain loop with a gated observer
+  /// (set_observer_gate): run_to_access takes the plain entry's path with the gated loop.
+  bool gated_entry_ = false;
 };
 
 }  // namespace gap8::sim

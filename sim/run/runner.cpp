@@ -192,10 +192,20 @@ RunOutcome run(const RunSpec& spec, const Log& log_in) {
   if (observer != nullptr) {
     soc.set_observer(observer);
     // A trace of some cores alone: the others keep the fast loop (the tracer would skip them all).
+    // A trace of some functions or addresses: the traced cores run as superblocks outside them.
     if (observer == tracer.get()) {
-      if (!tracer->may_trace(soc.fc())) soc.fc().set_observer(nullptr);
-      for (unsigned c = 0; c < soc.cluster().cores(); ++c)
-        if (!tracer->may_trace(soc.cluster().core(c))) soc.cluster().core(c).set_observer(nullptr);
+      std::vector<sim::Core*> traced;
+      if (tracer->may_trace(soc.fc()))
+        traced.push_back(&soc.fc());
+      else
+        soc.fc().set_observer(nullptr);
+      for (unsigned c = 0; c < soc.cluster().cores(); ++c) {
+        if (tracer->may_trace(soc.cluster().core(c)))
+          traced.push_back(&soc.cluster().core(c));
+        else
+          soc.cluster().core(c).set_observer(nullptr);
+      }
+      tracer->gate(traced);
     }
   }
   power.attach(soc);

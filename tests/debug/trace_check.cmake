@@ -4,7 +4,8 @@
 #   MODE=cycles:  --summary with a trace of every core equals --summary without one (simulated time,
 #                 cycles, instructions and per-core counts; host time excluded); so does --summary
 #                 with a trace of CL3 alone (the other cores then keep the fast loop), whose lines are
-#                 the CL3 lines of the whole trace.
+#                 the CL3 lines of the whole trace; and so do a trace of dbg_kernel and of a PC range
+#                 inside it, whose lines are those of the whole trace.
 #   MODE=filters: --trace-core CL3 --trace-symbol dbg_kernel --trace-cycles A:B gives only CL3 lines
 #                 in dbg_kernel with cycles in [A, B), and some.
 function(run_sim out_var)
@@ -55,7 +56,47 @@ elseif(MODE STREQUAL "cycles")
   if(n_alone LESS 50 OR NOT whole STREQUAL alone)
     message(FATAL_ERROR "the trace of CL3 alone (${n_alone} lines) is not the CL3 lines of the whole trace")
   endif()
-  message(STATUS "same counts with a ${size}-byte trace and with CL3's alone (${n_alone} lines): ${a}")
+  # A trace of one function, and of a PC range that starts inside it: the traced cores run as
+  # superblocks outside them (Core::set_observer_gate). Neither changes a count, and each gives
+  # the lines of the whole trace in its range.
+  file(STRINGS ${OUT} whole_fn REGEX "<dbg_kernel[+>]")
+  set(pcs)
+  foreach(l IN LISTS whole_fn)
+    string(REGEX MATCH "^ *[0-9]+ [A-Z0-9]+ +([0-9a-f]+) " _ "${l}")
+    list(APPEND pcs ${CMAKE_MATCH_1})
+  endforeach()
+  list(REMOVE_DUPLICATES pcs)
+  list(SORT pcs)
+  list(LENGTH pcs n_pcs)
+  if(n_pcs LESS 8)
+    message(FATAL_ERROR "dbg_kernel has ${n_pcs} instructions in the trace")
+  endif()
+  list(GET pcs 3 lo)
+  list(GET pcs 9 hi)
+  set(whole_range)
+  file(STRINGS ${OUT} whole)
+  foreach(l IN LISTS whole)
+    string(REGEX MATCH "^ *[0-9]+ [A-Z0-9]+ +([0-9a-f]+) " _ "${l}")
+    if(CMAKE_MATCH_1 STRGREATER_EQUAL lo AND CMAKE_MATCH_1 STRLESS hi)
+      list(APPEND whole_range "${l}")
+    endif()
+  endforeach()
+  foreach(gate "--trace-symbol;dbg_kernel;whole_fn" "--trace-pc;0x${lo}:0x${hi};whole_range")
+    list(GET gate 0 option)
+    list(GET gate 1 value)
+    list(GET gate 2 expected)
+    run_sim(gated --summary --trace ${OUT}.gated ${option} ${value})
+    simulated_lines("${gated}" g)
+    if(NOT a STREQUAL g)
+      message(FATAL_ERROR "a trace with ${option} ${value} changed the simulation\nwithout:\n${a}\nwith:\n${g}")
+    endif()
+    file(STRINGS ${OUT}.gated got)
+    list(LENGTH got n_got)
+    if(n_got LESS 50 OR NOT got STREQUAL ${expected})
+      message(FATAL_ERROR "the trace with ${option} ${value} (${n_got} lines) is not those lines of the whole trace")
+    endif()
+  endforeach()
+  message(STATUS "same counts with a ${size}-byte trace, with CL3's alone (${n_alone} lines) and with dbg_kernel's: ${a}")
 elseif(MODE STREQUAL "filters")
   # The window: the first half of CL3's time in dbg_kernel, found from an unwindowed trace.
   run_sim(out --trace ${OUT} --trace-core CL3 --trace-symbol dbg_kernel)
