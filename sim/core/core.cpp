@@ -376,7 +376,7 @@ uint32_t Core::undo_blocked(uint32_t pc, uint32_t cost) {
   }
   set_state(CoreState::kSleeping);
   h.cycle += cost;
-  stats_.elw += cost;
+  stats_.elw += 1;  // the issue cycle: the stalls before it are in their buckets (issue_cost)
   return cost;
 }
 

@@ -83,6 +83,27 @@ TEST(ElwTiming, MemoryLatencyIsTheElwsOwn) {
   EXPECT_EQ(cycles, g.run() + (sim::TimingParams{}.elw_cycles - 1));
 }
 
+// Every cycle of a cluster core's clock is in one bucket of its statistics, waits included: a load
+// from the event unit that puts the core to sleep counts its issue cycle as elw, and the stalls
+// before its issue (an icache refill, a load-use) only in their own buckets.
+TEST(ElwTiming, WaitsCountEachCycleOnce) {
+  ASSERT_FALSE(std::string(GAP8SIM_WORKLOADS_DIR).empty()) << "GAP8 programs not built";
+  for (const char* program : {"/cluster/cl_fork_join.elf", "/debug/dbg_cluster.elf"}) {
+    soc::SocConfig cfg;
+    cfg.stdout_sink = [](std::string_view) {};
+    soc::Gap8Soc soc(cfg);
+    soc.load(std::string(GAP8SIM_WORKLOADS_DIR) + program);
+    EXPECT_EQ(soc.run(UINT64_MAX).exit_status, 0u);
+    uint64_t waited = 0;
+    for (unsigned c = 0; c < soc.cluster().cores(); ++c) {
+      const sim::Core& core = soc.cluster().core(c);
+      EXPECT_EQ(core.stats().cycles(), core.cycle()) << program << " " << core.name();
+      waited += core.stats().elw;
+    }
+    EXPECT_GT(waited, 0u) << program;
+  }
+}
+
 TEST(ElwTiming, CyclesBelowOneAreRefused) {
   sim::TimingParams t;
   EXPECT_FALSE(t.set("elw_cycles", 0));
