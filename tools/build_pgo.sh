@@ -18,12 +18,15 @@ rel=${2:-build/release}
 [ -x "$rel/gap8sim" ] || { echo "build_pgo: no $rel/gap8sim: build the release preset first" >&2; exit 66; }
 # The training set: the benchmark suite's programs (FC, 8 contending cores, cluster DMA) and the
 # PULP-Dronet frame, each with the cycle limit its benchmark uses (0: run to its end), then shorter
-# runs of the traced loop and of the function profile: a program, its limit, gap8sim's options.
+# runs of the traced loop (a cycle window: every instruction is stepped with the tracer), of a trace
+# gated by a PC range (superblocks outside it) and of the function profile: a program, its limit,
+# gap8sim's options.
 training=(
   "bench/fc_compute.elf 20000000"
   "bench/cl_compute.elf 600000"
   "bench/cl_dma.elf 0"
   "dronet/dronet.elf 0"
+  "bench/cl_compute.elf 100000 --trace /dev/null --trace-cycles 0:1"
   "bench/cl_compute.elf 100000 --trace /dev/null --trace-pc 0:4"
   "bench/cl_dma.elf 0 --profile-functions=5"
 )
