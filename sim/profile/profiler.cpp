@@ -312,12 +312,14 @@ void Profiler::attach_blocks() {
 
 // Instructions retired in a row in the function of first_pc, the last one `last`, which went on to
 // next_pc. They are counted as the core counts them (its retired count): a store the profiler's
-// region markers made free is not an instruction of the program.
+// region markers made free is not an instruction of the program. Their cycles are the clock's
+// advance, which is the sum of the core's cycle buckets (stats().cycles(), which finish() reads):
+// every cycle of the clock is in one bucket.
 void Profiler::account(const sim::Core& c, uint32_t pc, const isa::DecodedInsn& d, uint32_t next_pc) {
   CoreTrack& t = track_of(c);
   const uint64_t count = c.hart().instret - t.last_instret;
   t.last_instret = c.hart().instret;
-  const uint64_t total = c.stats().cycles();
+  const uint64_t total = c.cycle();
   const sim::Symbol* fn = pc - t.lo < t.hi - t.lo ? t.cur : function_at(t, pc);
   if (!t.started) {
     t.started = true;
