@@ -91,7 +91,10 @@ void Tracer::gate(const std::vector<Core*>& cores) const {
   std::vector<uint32_t> starts;
   for (const TraceFilter::Range& r : filter_.pcs) {
     ranges.push_back({r.lo, r.hi});
-    if (r.lo <= UINT32_MAX) starts.push_back(static_cast<uint32_t>(r.lo));
+    // The range's first instruction starts at its (even) start or, where that is the second half
+    // of a 32-bit instruction, one halfword later: both are boundaries.
+    for (uint64_t pc = (r.lo + 1) & ~uint64_t{1}, n = 0; n < 2 && pc < r.hi && pc <= UINT32_MAX; pc += 2, ++n)
+      starts.push_back(static_cast<uint32_t>(pc));
   }
   for (Core* c : cores) c->set_observer_gate(this, ranges);
   for (auto& [cache, slots] : Core::code_slots_of(cores, starts)) cache->set_boundaries(slots);

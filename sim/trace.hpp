@@ -58,7 +58,7 @@ class Tracer final : public RetireObserver {
   bool may_trace(const Core& core) const;
   /// Where the filter has PC ranges (--trace-pc, --trace-symbol): gives `cores`, whose observer is
   /// this tracer, those ranges as their observer gate, so that they run as superblocks outside
-  /// them, and makes each range's start a superblock boundary (Core::set_observer_gate).
+  /// them, and makes each range's first instruction a superblock boundary (Core::set_observer_gate).
   void gate(const std::vector<Core*>& cores) const;
 
  private:

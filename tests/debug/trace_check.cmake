@@ -4,8 +4,9 @@
 #   MODE=cycles:  --summary with a trace of every core equals --summary without one (simulated time,
 #                 cycles, instructions and per-core counts; host time excluded); so does --summary
 #                 with a trace of CL3 alone (the other cores then keep the fast loop), whose lines are
-#                 the CL3 lines of the whole trace; and so do a trace of dbg_kernel and of a PC range
-#                 inside it, whose lines are those of the whole trace.
+#                 the CL3 lines of the whole trace; and so do traces of dbg_kernel and of PC ranges
+#                 inside it (some starting in the middle of an instruction), whose lines are those
+#                 of the whole trace.
 #   MODE=filters: --trace-core CL3 --trace-symbol dbg_kernel --trace-cycles A:B gives only CL3 lines
 #                 in dbg_kernel with cycles in [A, B), and some.
 function(run_sim out_var)
@@ -81,7 +82,41 @@ elseif(MODE STREQUAL "cycles")
       list(APPEND whole_range "${l}")
     endif()
   endforeach()
-  foreach(gate "--trace-symbol;dbg_kernel;whole_fn" "--trace-pc;0x${lo}:0x${hi};whole_range")
+  # Ranges that start in the second half of each 32-bit instruction of dbg_kernel: their first
+  # instruction is the next one, which a superblock from the one before must not run into.
+  set(mid_gates)
+  set(n_mid 0)
+  list(GET pcs -1 last_pc)
+  math(EXPR end_pc "0x${last_pc} + 4" OUTPUT_FORMAT HEXADECIMAL)
+  string(TOLOWER "${end_pc}" end_pc)
+  string(REGEX REPLACE "^0x0*" "" end_pc "${end_pc}")
+  set(wide)
+  foreach(l IN LISTS whole_fn)
+    if(l MATCHES "^ *[0-9]+ [A-Z0-9]+ +([0-9a-f]+) <[^>]*> [0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f] ")
+      list(APPEND wide ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES wide)
+  foreach(pc IN LISTS wide)
+    math(EXPR mid "0x${pc} + 2" OUTPUT_FORMAT HEXADECIMAL)
+    string(TOLOWER "${mid}" mid)
+    string(REGEX REPLACE "^0x0*" "" mid "${mid}")
+    set(mid_${n_mid})
+    foreach(l IN LISTS whole)
+      string(REGEX MATCH "^ *[0-9]+ [A-Z0-9]+ +([0-9a-f]+) " _ "${l}")
+      if(CMAKE_MATCH_1 STRGREATER_EQUAL mid AND CMAKE_MATCH_1 STRLESS end_pc)
+        list(APPEND mid_${n_mid} "${l}")
+      endif()
+    endforeach()
+    list(APPEND mid_gates "--trace-pc|0x${mid}:0x${end_pc}|mid_${n_mid}")
+    math(EXPR n_mid "${n_mid} + 1")
+  endforeach()
+  if(n_mid LESS 3)
+    message(FATAL_ERROR "dbg_kernel has ${n_mid} 32-bit instructions in the trace")
+  endif()
+  # (each gate: option|value|the variable with the expected lines)
+  foreach(gate "--trace-symbol|dbg_kernel|whole_fn" "--trace-pc|0x${lo}:0x${hi}|whole_range" ${mid_gates})
+    string(REPLACE "|" ";" gate "${gate}")
     list(GET gate 0 option)
     list(GET gate 1 value)
     list(GET gate 2 expected)
@@ -92,7 +127,7 @@ elseif(MODE STREQUAL "cycles")
     endif()
     file(STRINGS ${OUT}.gated got)
     list(LENGTH got n_got)
-    if(n_got LESS 50 OR NOT got STREQUAL ${expected})
+    if(n_got LESS 8 OR NOT got STREQUAL ${expected})
       message(FATAL_ERROR "the trace with ${option} ${value} (${n_got} lines) is not those lines of the whole trace")
     endif()
   endforeach()
