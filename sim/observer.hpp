@@ -6,12 +6,24 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "isa/insn.hpp"
 
 namespace gap8::sim {
 
 class Core;
+
+/// A PC range [lo, hi): a trace filter's, and a RetireObserver's gate (Core::set_observer_gate).
+struct PcRange {
+  uint64_t lo, hi;
+};
+/// Whether pc lies in one of the ranges.
+inline bool in_ranges(const std::vector<PcRange>& ranges, uint64_t pc) {
+  for (const PcRange& r : ranges)
+    if (pc >= r.lo && pc < r.hi) return true;
+  return false;
+}
 
 class RetireObserver {
  public:

@@ -87,26 +87,21 @@ bool Tracer::may_trace(const Core& core) const { return filter_.admits_core(core
 
 void Tracer::gate(const std::vector<Core*>& cores) const {
   if (filter_.pcs.empty()) return;
-  std::vector<Core::PcRange> ranges;
   std::vector<uint32_t> starts;
   for (const TraceFilter::Range& r : filter_.pcs) {
-    ranges.push_back({r.lo, r.hi});
     // The range's first instruction starts at its (even) start or, where that is the second half
     // of a 32-bit instruction, one halfword later: both are boundaries.
     for (uint64_t pc = (r.lo + 1) & ~uint64_t{1}, n = 0; n < 2 && pc < r.hi && pc <= UINT32_MAX; pc += 2, ++n)
       starts.push_back(static_cast<uint32_t>(pc));
   }
-  for (Core* c : cores) c->set_observer_gate(this, ranges);
+  for (Core* c : cores) c->set_observer_gate(this, filter_.pcs);
   for (auto& [cache, slots] : Core::code_slots_of(cores, starts)) cache->set_boundaries(slots);
 }
 
 bool Tracer::wanted(const Core& core, uint32_t pc, uint64_t start) const {
   if (start < filter_.cycle_lo || start >= filter_.cycle_hi) return false;
   if (!filter_.admits_core(core.name())) return false;
-  if (filter_.pcs.empty()) return true;
-  for (const TraceFilter::Range& r : filter_.pcs)
-    if (pc >= r.lo && pc < r.hi) return true;
-  return false;
+  return filter_.pcs.empty() || in_ranges(filter_.pcs, pc);
 }
 
 void Tracer::retire(const Core& core, const isa::DecodedInsn& d, uint32_t pc, uint32_t cycles) {

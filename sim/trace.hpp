@@ -28,9 +28,7 @@ class SymbolTable;
 
 /// Which instructions are traced: every condition must hold. Ranges are half-open [lo, hi).
 struct TraceFilter {
-  struct Range {
-    uint64_t lo, hi;
-  };
+  using Range = PcRange;
   std::vector<std::string> cores;  ///< core names ("FC", "CL3"); empty: all
   std::vector<Range> pcs;          ///< PC ranges (any of them); empty: all
   uint64_t cycle_lo = 0, cycle_hi = UINT64_MAX;

@@ -26,11 +26,10 @@
 #include "sim/core/loop_trace.hpp"
 #include "sim/core/superblock.hpp"
 #include "sim/core/timing.hpp"
+#include "sim/observer.hpp"
 
 namespace gap8::sim {
 
-class RetireObserver;
-class BlockObserver;
 class PerfCounters;
 
 /// Where a core's cycles went. Every cycle is in exactly one bucket: cycles == sum of the buckets.
@@ -97,15 +96,12 @@ class Core {
     observer_ = o;
     update_entry();
   }
-  /// A PC range [lo, hi).
-  struct PcRange {
-    uint64_t lo, hi;
-  };
   /// A gate for observer `o` (a trace of some functions or addresses, sim/trace.hpp): while `o` is
   /// this core's observer, only the instructions whose PC lies in one of `ranges` are stepped and
   /// reported to it, and the others run as superblocks (no loop runs in place). The caller makes
-  /// each range's start a boundary of the decode cache that holds it (DecodeCache::set_boundaries),
-  /// so that no superblock runs into a range. Empty ranges: no gate, every instruction is reported.
+  /// each range's first instruction a boundary of the decode cache that holds it
+  /// (DecodeCache::set_boundaries), so that no superblock runs into a range. Empty ranges: no gate,
+  /// every instruction is reported.
   void set_observer_gate(const RetireObserver* o, std::vector<PcRange> ranges) {
     gate_ = std::move(ranges);
     gate_for_ = gate_.empty() ? nullptr : o;
@@ -261,11 +257,7 @@ class Core {
   template <bool kTrace, bool kBlocks, bool kStopAtMemory>
   void step_loop();
   bool stops_in_front(const isa::DecodedInsn& d);
-  bool in_gate(uint32_t pc) const {
-    for (const PcRange& r : gate_)
-      if (pc >= r.lo && pc < r.hi) return true;
-    return false;
-  }
+  bool in_gate(uint32_t pc) const { return in_ranges(gate_, pc); }
   void report_block(uint32_t first_pc, const isa::DecodedInsn& last, uint32_t next_pc, uint64_t before);
   uint32_t dispatch(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);
   uint32_t run_superblock(const isa::DecodedInsn& d, const Superblock& b, uint32_t pc);

@@ -191,8 +191,8 @@ RunOutcome run(const RunSpec& spec, const Log& log_in) {
   }
   if (observer != nullptr) {
     soc.set_observer(observer);
-    // A trace of some cores alone: the others keep the fast loop (the tracer would skip them all).
-    // A trace of some functions or addresses: the traced cores run as superblocks outside them.
+    // A trace of some cores alone: the others keep the fast loop (the tracer would skip them all);
+    // of some functions or addresses: the traced cores run as superblocks outside them.
     if (observer == tracer.get()) {
       std::vector<sim::Core*> traced;
       if (tracer->may_trace(soc.fc()))
