@@ -15,26 +15,12 @@
 namespace gap8::power {
 namespace {
 
-constexpr uint64_t kPow10[20] = {1ull,
-                                 10ull,
-                                 100ull,
-                                 1000ull,
-                                 10000ull,
-                                 100000ull,
-                                 1000000ull,
-                                 10000000ull,
-                                 100000000ull,
-                                 1000000000ull,
-                                 10000000000ull,
-                                 100000000000ull,
-                                 1000000000000ull,
-                                 10000000000000ull,
-                                 100000000000000ull,
-                                 1000000000000000ull,
-                                 10000000000000000ull,
-                                 100000000000000000ull,
-                                 1000000000000000000ull,
-                                 10000000000000000000ull};
+// 10^0 to 10^19.
+constexpr auto kPow10 = [] {
+  std::array<uint64_t, 20> t{};
+  for (uint64_t i = 0, v = 1; i < t.size(); ++i, v *= 10) t[i] = v;  // (the last product wraps, unused)
+  return t;
+}();
 
 // A finite, non-negative double as m * 2^k.
 struct Binary {
