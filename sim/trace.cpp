@@ -91,8 +91,9 @@ void Tracer::gate(const std::vector<Core*>& cores) const {
   for (const TraceFilter::Range& r : filter_.pcs) {
     // The range's first instruction starts at its (even) start or, where that is the second half
     // of a 32-bit instruction, one halfword later: both are boundaries.
-    for (uint64_t pc = (r.lo + 1) & ~uint64_t{1}, n = 0; n < 2 && pc < r.hi && pc <= UINT32_MAX; pc += 2, ++n)
-      starts.push_back(static_cast<uint32_t>(pc));
+    const uint64_t first = (r.lo + 1) & ~uint64_t{1};
+    for (const uint64_t pc : {first, first + 2})
+      if (pc < r.hi && pc <= UINT32_MAX) starts.push_back(static_cast<uint32_t>(pc));
   }
   for (Core* c : cores) c->set_observer_gate(this, filter_.pcs);
   for (auto& [cache, slots] : Core::code_slots_of(cores, starts)) cache->set_boundaries(slots);

@@ -966,13 +966,11 @@ template <bool kTrace, bool kBlocks, bool kStopAtMemory>
 void Core::loop() {
   static_assert(!(kTrace && kBlocks), "one observer at a time");
   // (sums_ok_ is that of the current code window; outside it, superblock_loop finds the window)
-  if constexpr (!kTrace) {
-    if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
+  if (sums_ok_ || hart_.pc - code_base_ >= code_size_) [[likely]] {
+    if constexpr (!kTrace) {
       superblock_loop<kStopAtMemory, kBlocks, false>();
       return;
-    }
-  } else {
-    if (gate_for_ != nullptr && gate_for_ == observer_ && (sums_ok_ || hart_.pc - code_base_ >= code_size_)) {
+    } else if (gate_for_ != nullptr && gate_for_ == observer_) {  // a traced loop with its gate
       superblock_loop<kStopAtMemory, false, true>();
       return;
     }

@@ -50,8 +50,7 @@ std::optional<uint32_t> hex32(const std::string& s) {
 }  // namespace
 
 GdbServer::GdbServer(soc::Gap8Soc& soc, uint16_t port) : soc_(soc) {
-  cores_.push_back(&soc.fc());
-  for (unsigned c = 0; c < soc.cluster().cores(); ++c) cores_.push_back(&soc.cluster().core(c));
+  cores_ = soc.cores();
   last_hit_.assign(cores_.size(), {1, 0});  // (an odd PC: none)
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (listen_fd_ < 0)

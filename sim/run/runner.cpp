@@ -195,15 +195,11 @@ RunOutcome run(const RunSpec& spec, const Log& log_in) {
     // of some functions or addresses: the traced cores run as superblocks outside them.
     if (observer == tracer.get()) {
       std::vector<sim::Core*> traced;
-      if (tracer->may_trace(soc.fc()))
-        traced.push_back(&soc.fc());
-      else
-        soc.fc().set_observer(nullptr);
-      for (unsigned c = 0; c < soc.cluster().cores(); ++c) {
-        if (tracer->may_trace(soc.cluster().core(c)))
-          traced.push_back(&soc.cluster().core(c));
+      for (sim::Core* c : soc.cores()) {
+        if (tracer->may_trace(*c))
+          traced.push_back(c);
         else
-          soc.cluster().core(c).set_observer(nullptr);
+          c->set_observer(nullptr);
       }
       tracer->gate(traced);
     }

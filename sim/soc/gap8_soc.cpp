@@ -316,9 +316,14 @@ const sim::LoadedProgram& Gap8Soc::load_image(const std::string& name, std::stri
   return program_;
 }
 
+std::vector<sim::Core*> Gap8Soc::cores() {
+  std::vector<sim::Core*> all{fc_.get()};
+  for (unsigned c = 0; c < cluster_->cores(); ++c) all.push_back(&cluster_->core(c));
+  return all;
+}
+
 void Gap8Soc::set_observer(sim::RetireObserver* o) {
-  fc_->set_observer(o);
-  for (unsigned c = 0; c < cluster_->cores(); ++c) cluster_->core(c).set_observer(o);
+  for (sim::Core* c : cores()) c->set_observer(o);
 }
 
 uint64_t Gap8Soc::l2_accesses_fc() const {

@@ -148,6 +148,8 @@ class Gap8Soc {
   std::vector<std::string> close_outputs();
 
   sim::Core& fc() { return *fc_; }
+  /// Every core: the FC, then the cluster's CL0..CL7.
+  std::vector<sim::Core*> cores();
   memory::AddressSpace& fc_view() { return fc_view_; }
   cluster::Cluster& cluster() { return *cluster_; }
   cluster::EventUnit& fc_event_unit() { return fc_eu_; }
