@@ -140,6 +140,9 @@ add_library(libgap8sim STATIC
   sim/soc/soc_event_generator.cpp
 )
 add_library(gap8sim::gap8sim ALIAS libgap8sim)
+# Position-independent, so that the installed library links into shared objects too. The hot path
+# is laid out for this build: without it, and with link-time optimisation, gap8sim runs more host
+# instructions per simulated instruction (docs/performance.md, "Compiler options").
 set_target_properties(libgap8sim PROPERTIES OUTPUT_NAME gap8sim EXPORT_NAME gap8sim POSITION_INDEPENDENT_CODE ON)
 target_include_directories(libgap8sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
