@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "isa/insn.hpp"
 #include "memory/address_space.hpp"
@@ -132,6 +133,18 @@ class Hart {
     return mem->store_fast<T>(addr, value);
   }
 
+  /// x[rd] = M[addr], sign- or zero-extended from T (int8_t, uint8_t, int16_t, uint16_t, uint32_t),
+  /// written after the load (rd may be the address's register). The memory's fast path inline, the
+  /// slow one (a device, a misaligned or unmapped address) a tail call, so that the fast one saves
+  /// no registers.
+  template <typename T>
+  void load_reg(unsigned rd, uint32_t addr) {
+    std::make_unsigned_t<T> v;
+    if (!load_fast(addr, v)) [[unlikely]]
+      return load_reg_slow<T>(rd, addr);
+    x[rd] = extend<T>(v);
+  }
+
   uint32_t csr_read(uint32_t csr);
   void csr_write(uint32_t csr, uint32_t value);
 
@@ -143,6 +156,19 @@ class Hart {
   void take_interrupt(unsigned irq);
   /// Returns from a trap (mret).
   void mret();
+
+ private:
+  template <typename T>
+  static uint32_t extend(std::make_unsigned_t<T> v) {
+    if constexpr (std::is_signed_v<T>)
+      return static_cast<uint32_t>(static_cast<int32_t>(static_cast<T>(v)));
+    else
+      return v;
+  }
+  template <typename T>
+  [[gnu::noinline]] void load_reg_slow(unsigned rd, uint32_t addr) {
+    x[rd] = extend<T>(load<std::make_unsigned_t<T>>(addr));
+  }
 };
 
 /// The address the load or store d will access, from the current registers: its addr_mode as the

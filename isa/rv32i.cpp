@@ -76,19 +76,15 @@ constexpr InsnDef kRows[] = {
     {"bgeu", 0x00007063, 0x0000707f, F::kBranch, kBranch,
      [](H& h, const D& d) { branch_if(h, d, rs1v(h, d) >= rs2v(h, d)); }},
     {"lb", 0x00000003, 0x0000707f, F::kLoad, kLoad,
-     [](H& h, const D& d) {
-       h.x[d.rd] = static_cast<uint32_t>(static_cast<int8_t>(h.load<uint8_t>(ea(h, d))));
-     }},
+     [](H& h, const D& d) { h.load_reg<int8_t>(d.rd, ea(h, d)); }},
     {"lh", 0x00001003, 0x0000707f, F::kLoad, kLoad,
-     [](H& h, const D& d) {
-       h.x[d.rd] = static_cast<uint32_t>(static_cast<int16_t>(h.load<uint16_t>(ea(h, d))));
-     }},
+     [](H& h, const D& d) { h.load_reg<int16_t>(d.rd, ea(h, d)); }},
     {"lw", 0x00002003, 0x0000707f, F::kLoad, kLoad,
-     [](H& h, const D& d) { h.x[d.rd] = h.load<uint32_t>(ea(h, d)); }},
+     [](H& h, const D& d) { h.load_reg<uint32_t>(d.rd, ea(h, d)); }},
     {"lbu", 0x00004003, 0x0000707f, F::kLoad, kLoad,
-     [](H& h, const D& d) { h.x[d.rd] = h.load<uint8_t>(ea(h, d)); }},
+     [](H& h, const D& d) { h.load_reg<uint8_t>(d.rd, ea(h, d)); }},
     {"lhu", 0x00005003, 0x0000707f, F::kLoad, kLoad,
-     [](H& h, const D& d) { h.x[d.rd] = h.load<uint16_t>(ea(h, d)); }},
+     [](H& h, const D& d) { h.load_reg<uint16_t>(d.rd, ea(h, d)); }},
     {"sb", 0x00000023, 0x0000707f, F::kStore, kStore | kNoRd,
      [](H& h, const D& d) { h.store<uint8_t>(ea(h, d), static_cast<uint8_t>(rs2v(h, d))); }},
     {"sh", 0x00001023, 0x0000707f, F::kStore, kStore | kNoRd,

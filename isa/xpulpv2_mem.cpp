@@ -28,8 +28,7 @@ uint32_t widen(T v) {
 /// rD = M[addr]; then (post-increment forms) rs1 = base + inc, loaded value last.
 template <typename T>
 void load_at(H& h, const D& d, uint32_t addr) {
-  using U = std::make_unsigned_t<T>;
-  h.x[d.rd] = widen(static_cast<T>(h.load<U>(addr)));
+  h.load_reg<T>(d.rd, addr);
 }
 // The post-increment forms are the inner loops' loads and stores: their fast path (RAM) makes the
 // slow one (a device, an unmapped address) a tail call of the whole instruction, so that it saves

@@ -205,6 +205,9 @@ void AddressSpace::slow_store(uint32_t addr, uint32_t value, unsigned size) {
   stall_ |= kSlowAccess;
   access(addr, value, size, true, true);
 }
+void AddressSpace::note_code_store(uint32_t ram_offset, unsigned size) {
+  if (mru_.ram->note_store(ram_offset, size)) stall_ |= kSlowAccess;
+}
 uint32_t AddressSpace::debug_read(uint32_t addr, unsigned size) {
   return access(addr, 0, size, false, false);
 }

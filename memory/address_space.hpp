@@ -140,12 +140,13 @@ class AddressSpace {
     if (off >= mru_.limit<T>() || (sizeof(T) > 1 && crosses_word(addr, sizeof(T)))) [[unlikely]]
       return false;
     std::memcpy(mru_.host + off, &value, sizeof(T));
-    // A store into decoded code marks the record as the slow path does: the core then leaves the
-    // superblock it runs (whose code the store may have changed).
-    if (mru_.ram->note_store(mru_.ram_offset + off, sizeof(T))) [[unlikely]]
-      stall_ |= kSlowAccess;
     stall_ += mru_.extra_latency;
     ++mru_.bank_counts[(off >> 2) & 15];
+    // A store into decoded code marks the record as the slow path does: the core then leaves the
+    // superblock it runs (whose code the store may have changed). Out of line and last, so that the
+    // common store saves no registers for it.
+    if (mru_.ram->may_hold_code(mru_.ram_offset + off, sizeof(T))) [[unlikely]]
+      note_code_store(mru_.ram_offset + off, sizeof(T));
     return true;
   }
 
@@ -163,6 +164,8 @@ class AddressSpace {
   /// Adds a window to the chunk table (throws if it overlaps a window already mapped).
   void link(Window* w);
   uint32_t slow_load(uint32_t addr, unsigned size);
+  /// store_fast's store into the range of decoded code: the observer is told, the record marked.
+  [[gnu::noinline, gnu::cold]] void note_code_store(uint32_t ram_offset, unsigned size);
   void slow_store(uint32_t addr, uint32_t value, unsigned size);
   uint32_t access(uint32_t addr, uint32_t value, unsigned size, bool write, bool count_latency);
 

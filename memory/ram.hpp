@@ -39,7 +39,7 @@ class Ram {
   /// Called on every store that reaches this RAM (the fast path inlines the range check). True when
   /// the store may have changed decoded code (the observer was told).
   bool note_store(uint32_t offset, uint32_t size) {
-    if (offset < code_hi_ && offset + size > code_lo_) [[unlikely]] {
+    if (may_hold_code(offset, size)) [[unlikely]] {
       if (observer_ != nullptr) {
         observer_->code_written(offset, size);
         return true;
@@ -47,6 +47,8 @@ class Ram {
     }
     return false;
   }
+  /// Whether [offset, offset+size) meets the range that holds decoded code (note_store's test).
+  bool may_hold_code(uint32_t offset, uint32_t size) const { return offset < code_hi_ && offset + size > code_lo_; }
   /// The decode cache marks [offset, offset+size) as holding decoded instructions.
   void note_code(uint32_t offset, uint32_t size) {
     if (offset < code_lo_) code_lo_ = offset;
