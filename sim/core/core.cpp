@@ -193,13 +193,6 @@ bool Core::at_break(uint32_t pc) {
   return 0;
 }
 
-// Cycles a load or store adds beyond its issue cycle (misaligned split, memory latency), and the
-// counts of loads, stores and external accesses.
-[[gnu::always_inline]] inline uint32_t Core::data_access_cost(const isa::DecodedInsn& d, bool is_load) {
-  count_access(d, is_load);
-  return access_record_cost(is_load);
-}
-
 // The uncommon part of record_cost: an access that took the memory's slow path (a misaligned one,
 // and its memory latency if any).
 uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
@@ -242,22 +235,15 @@ uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
 }
 
 // Cost of everything but the issue cycle and the load-use stall, for instructions that are not
-// kSimple. Runs after the semantics, so it sees the branch outcome, npc and the data address.
+// kSimple, loads or stores. Runs after the semantics, so it sees the branch outcome and npc.
 uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor) {
   const TimingParams& t = timing_;
   isa::Hart& h = hart_;
   uint32_t extra = 0;
   switch (static_cast<TimingClass>(d.timing_class)) {
     case TimingClass::kLoad:
-    case TimingClass::kStore: {
-      bool is_load = d.timing_class == static_cast<uint8_t>(TimingClass::kLoad);
-      if (refund_) [[unlikely]] {
-        take_refund(d);
-        return 0;
-      }
-      extra += data_access_cost(d, is_load);
-      break;
-    }
+    case TimingClass::kStore:
+      break;  // (never here: execute's own paths, load_done and store_done)
     case TimingClass::kBranch:
       extra += branch_cost();
       break;
@@ -417,6 +403,12 @@ template <bool kTrace>
     h.x[0] = 0;
     if (!load_done(d, pc, cost)) [[unlikely]]
       return cost;
+  } else if (d.timing_class == static_cast<uint8_t>(TimingClass::kStore)) {
+    h.npc = next;  // (nor does a store)
+    d.exec(h, d);
+    h.x[0] = 0;
+    if (!store_done(d, pc, cost)) [[unlikely]]
+      return cost;
   } else {
     h.npc = next;
     uint32_t divisor = 0;
@@ -444,8 +436,8 @@ template <bool kTrace>
 // After a load's semantics: its access record (a device that blocked, memory latency, a misaligned
 // access) and its count. False when the load was undone (undo_blocked then set `cost`).
 [[gnu::always_inline]] inline bool Core::load_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost) {
-  // data_access_cost (no refund: loads), with the blocked test behind the record's: a device
-  // blocks (block(), retry()) only during the memory's slow path, which marks the record.
+  // The blocked test behind the record's: a device blocks (block(), retry()) only during the
+  // memory's slow path, which marks the record. (No refund: loads.)
   if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]] {
     if (blocked_) [[unlikely]] {
       cost = undo_blocked(pc, cost);
@@ -454,6 +446,25 @@ template <bool kTrace>
     cost += record_cost(true, record);
   }
   count_access(d, true);
+  return true;
+}
+
+// After a store's semantics, as load_done after a load's: a device that blocked, a refund (both
+// only during the memory's slow path, which marks the record), memory latency, a misaligned
+// access, and its count. False when the store was undone (undo_blocked then set `cost`).
+[[gnu::always_inline]] inline bool Core::store_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost) {
+  if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]] {
+    if (blocked_) [[unlikely]] {
+      cost = undo_blocked(pc, cost);
+      return false;
+    }
+    if (refund_) [[unlikely]] {
+      take_refund(d);
+      return true;
+    }
+    cost += record_cost(false, record);
+  }
+  count_access(d, false);
   return true;
 }
 
@@ -488,9 +499,8 @@ uint32_t Core::finish_access(const isa::DecodedInsn& d, uint32_t pc, uint32_t co
   hart_.npc = pc + d.len;
   if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
     if (!load_done(d, pc, cost)) return cost;
-  } else {
-    if (blocked_) return undo_blocked(pc, cost);
-    cost += dynamic_cost(d, pc, 0);
+  } else if (!store_done(d, pc, cost)) {
+    return cost;
   }
   retire<false>(d, pc, hart_.npc, cost);
   return cost;

@@ -249,6 +249,7 @@ class Core {
   template <bool kTrace>
   uint32_t execute(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost);
   bool load_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
+  bool store_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
   template <bool kTrace>
   void retire(const isa::DecodedInsn& d, uint32_t pc, uint32_t next, uint32_t cost);
   // Superblocks (sim/core/superblock.hpp).
@@ -282,7 +283,6 @@ class Core {
   uint32_t icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now);
   void count_external(bool is_load, uint32_t cycles);
   void count_access(const isa::DecodedInsn& d, bool is_load);
-  uint32_t data_access_cost(const isa::DecodedInsn& d, bool is_load);
   uint32_t access_record_cost(bool is_load);
   uint32_t record_cost(bool is_load, uint32_t record);
   uint32_t slow_access_cost(bool is_load, uint32_t record);
