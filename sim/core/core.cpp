@@ -327,6 +327,20 @@ void Core::hwloop_step(uint32_t pc) {
   h.hwloop_armed = h.hwloop[0].count != 0 || h.hwloop[1].count != 0;
 }
 
+// The PC after the instruction at pc, the last of a hardware loop's body, which went on to `next`
+// (`fallthrough` when it is no taken branch or jump): hwloop_step's common case inline, the inner
+// loop (0) going round again, the same rule.
+[[gnu::always_inline]] inline uint32_t Core::hwloop_next(uint32_t pc, uint32_t fallthrough, uint32_t next) {
+  isa::Hart& h = hart_;
+  if (isa::HwLoop& l = h.hwloop[0]; pc == l.end && next == fallthrough && l.count > 1) [[likely]] {
+    --l.count;  // (loop 0 keeps a count: hwloop_armed stays set)
+    return l.start;
+  }
+  h.npc = next;
+  hwloop_step(pc);
+  return h.npc;
+}
+
 // The instruction cache's lookup of a new line: a line this core hit before is looked up again
 // through its shortcut table while it is there (true); else the full lookup is due.
 [[gnu::always_inline]] inline bool Core::icache_hit_again(uint32_t line, uint64_t now) {
@@ -475,11 +489,8 @@ template <bool kTrace>
   isa::Hart& h = hart_;
   prev_ = &d;
   if (h.hwloop_armed) [[unlikely]] {
-    if (pc == h.hwloop[0].end || pc == h.hwloop[1].end) {  // hwloop_step acts at a loop's end only
-      h.npc = next;
-      hwloop_step(pc);
-      next = h.npc;
-    }
+    if (pc == h.hwloop[0].end || pc == h.hwloop[1].end)  // hwloop_step acts at a loop's end only
+      next = hwloop_next(pc, pc + d.len, next);
   }
   stats_.compressed += d.rvc;
   stats_.mac_insns += d.mac;
@@ -645,10 +656,8 @@ uint32_t Core::end_superblock_slow(const isa::DecodedInsn& d, const Superblock& 
   icache_line_ = last_pc >> icache_shift_;
   uint32_t next = h.npc;
   if (h.hwloop_armed) [[unlikely]] {
-    if (last_pc == h.hwloop[0].end || last_pc == h.hwloop[1].end) {
-      hwloop_step(last_pc);
-      next = h.npc;
-    }
+    if (last_pc == h.hwloop[0].end || last_pc == h.hwloop[1].end)
+      next = hwloop_next(last_pc, pc + 2u * b.halfwords, next);
   }
   h.pc = next;
   return next;

@@ -279,6 +279,7 @@ class Core {
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
   uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
   void hwloop_step(uint32_t pc);
+  uint32_t hwloop_next(uint32_t pc, uint32_t fallthrough, uint32_t next);
   bool icache_hit_again(uint32_t line, uint64_t now);
   uint32_t icache_lookup_slow(uint32_t pc, uint32_t line, uint64_t now);
   void count_external(bool is_load, uint32_t cycles);
