@@ -15,6 +15,16 @@
 
 namespace gap8::isa {
 
+/// A loaded value `v` as a register holds it: sign- or zero-extended from T (int8_t, uint8_t,
+/// int16_t, uint16_t, uint32_t).
+template <typename T>
+constexpr uint32_t widen(std::make_unsigned_t<T> v) {
+  if constexpr (std::is_signed_v<T>)
+    return static_cast<uint32_t>(static_cast<int32_t>(static_cast<T>(v)));
+  else
+    return v;
+}
+
 /// Machine cause codes (RISC-V privileged spec).
 namespace cause {
 inline constexpr uint32_t kIllegalInstruction = 2;
@@ -142,7 +152,7 @@ class Hart {
     std::make_unsigned_t<T> v;
     if (!load_fast(addr, v)) [[unlikely]]
       return load_reg_slow<T>(rd, addr);
-    x[rd] = extend<T>(v);
+    x[rd] = widen<T>(v);
   }
 
   uint32_t csr_read(uint32_t csr);
@@ -159,15 +169,8 @@ class Hart {
 
  private:
   template <typename T>
-  static uint32_t extend(std::make_unsigned_t<T> v) {
-    if constexpr (std::is_signed_v<T>)
-      return static_cast<uint32_t>(static_cast<int32_t>(static_cast<T>(v)));
-    else
-      return v;
-  }
-  template <typename T>
   [[gnu::noinline]] void load_reg_slow(unsigned rd, uint32_t addr) {
-    x[rd] = extend<T>(load<std::make_unsigned_t<T>>(addr));
+    x[rd] = widen<T>(load<std::make_unsigned_t<T>>(addr));
   }
 };
 

@@ -18,13 +18,6 @@ using D = DecodedInsn;
 
 inline uint32_t imm(const D& d) { return static_cast<uint32_t>(d.imm); }
 
-template <typename T>
-uint32_t widen(T v) {
-  if constexpr (sizeof(T) == 4) return v;
-  else if constexpr (static_cast<T>(-1) < 0) return static_cast<uint32_t>(static_cast<int32_t>(v));
-  else return v;
-}
-
 /// rD = M[addr]; then (post-increment forms) rs1 = base + inc, loaded value last.
 template <typename T>
 void load_at(H& h, const D& d, uint32_t addr) {
@@ -39,7 +32,7 @@ template <typename T>
   const uint32_t base = h.x[d.rs1];
   const U v = h.load<U>(base);
   h.x[d.rs1] = base + inc;
-  h.x[d.rd] = widen(static_cast<T>(v));
+  h.x[d.rd] = widen<T>(v);
 }
 template <typename T>
 void load_post(H& h, const D& d, uint32_t inc) {
@@ -49,7 +42,7 @@ void load_post(H& h, const D& d, uint32_t inc) {
   if (!h.load_fast<U>(base, v)) [[unlikely]]
     return load_post_slow<T>(h, d, inc);
   h.x[d.rs1] = base + inc;
-  h.x[d.rd] = widen(static_cast<T>(v));
+  h.x[d.rd] = widen<T>(v);
 }
 template <typename T>
 [[gnu::noinline]] void store_post_slow(H& h, const D& d, uint32_t inc) {
