@@ -58,6 +58,19 @@ void exec_illegal(Hart& h, const DecodedInsn& d) {
   throw IllegalInstruction{h.pc, d.raw, d.len};
 }
 
+namespace {
+
+// The bytes a load or store moves, from its (expanded) word: 1 << funct3[1:0] (lb and lbu 0, lh and
+// lhu 1, lw 2; sb 0, sh 1, sw 2; p.elw 6; the post-increment forms and the register-register
+// stores, funct3 4-6, alike), but 1 << bits 29:28 for the register-register loads, whose funct3 is 7
+// (funct7 p.lb 0x00, p.lh 0x08, p.lw 0x10, p.lbu 0x20, p.lhu 0x28: isa/xpulpv2_encodings.tsv).
+uint8_t access_size(Format f, uint32_t w) {
+  const unsigned log2 = (f == Format::kLoadRR || f == Format::kLoadRRPost) ? (w >> 28) & 3 : (w >> 12) & 3;
+  return static_cast<uint8_t>(1u << log2);
+}
+
+}  // namespace
+
 bool Decoder::decode(uint32_t word, DecodedInsn& d) const {
   d = DecodedInsn{};
   uint32_t w = word;
@@ -89,6 +102,7 @@ bool Decoder::decode(uint32_t word, DecodedInsn& d) const {
         d.addr_mode = (row.tags & tag::kPostInc) ? AddrMode::kRs1 : AddrMode::kRs1Imm;
       d.ea_imm = d.addr_mode == AddrMode::kRs1Imm ? d.imm : 0;
       d.ea_reg = d.addr_mode == AddrMode::kRs1Rs2 ? d.rs2 : d.addr_mode == AddrMode::kRs1Rs3 ? d.rs3 : 0;
+      if (row.tags & (tag::kLoad | tag::kStore)) d.access_size = access_size(row.format, w);
       d.touches = d.reads | d.writes;
       d.rvc = d.len == 2;
       d.mac = (row.tags & tag::kMac) != 0;

@@ -2,8 +2,9 @@
 //
 // Semantics functions (isa/*.cpp) read and write only this: registers, pc/npc, the CSRs, the
 // hardware-loop registers and the data port. The core model (sim/core) owns a Hart, runs the loop,
-// and adds timing. Loads and stores record their address and size so that the timing (misaligned
-// penalty) and the trace can see them without the semantics knowing about either.
+// and adds timing. A load's or store's address and size are known from its decoded form
+// (effective_address, DecodedInsn::access_size), and the memory marks a misaligned one in its access
+// record, so the semantics record nothing for the timing or the trace.
 #pragma once
 
 #include <cstdint>
@@ -101,8 +102,11 @@ class Hart {
   CsrExtension* csr_ext = nullptr;
 
   bool taken = false;     ///< outcome of the last conditional branch (set by branch semantics)
-  uint32_t mem_addr = 0;  ///< address of the last data access
-  uint8_t mem_size = 0;   ///< its size in bytes (0: none yet)
+  /// The current load's or store's address and size, for observers of retired instructions (the
+  /// trace, watchpoints): set by the core's observed loops before the instruction, not by the
+  /// semantics (size 0: none yet).
+  uint32_t mem_addr = 0;
+  uint8_t mem_size = 0;
 
   /// Illegal instructions: false (default) stops the run with an error naming PC, word and core;
   /// true takes the trap to mtvec+0x84 as the silicon does.
@@ -118,28 +122,20 @@ class Hart {
 
   template <typename T>
   T load(uint32_t addr) {
-    mem_addr = addr;
-    mem_size = sizeof(T);
     return mem->load<T>(addr);
   }
   template <typename T>
   void store(uint32_t addr, T value) {
-    mem_addr = addr;
-    mem_size = sizeof(T);
     mem->store<T>(addr, value);
   }
   /// load() and store() where the memory's fast path applies (AddressSpace::load_fast): false,
   /// and nothing done, otherwise.
   template <typename T>
   bool load_fast(uint32_t addr, T& v) {
-    mem_addr = addr;
-    mem_size = sizeof(T);
     return mem->load_fast<T>(addr, v);
   }
   template <typename T>
   bool store_fast(uint32_t addr, T value) {
-    mem_addr = addr;
-    mem_size = sizeof(T);
     return mem->store_fast<T>(addr, value);
   }
 

@@ -133,6 +133,8 @@ struct alignas(64) DecodedInsn {
   /// effective_address()). Set by the decoder with addr_mode.
   int32_t ea_imm = 0;
   uint8_t ea_reg = 0;
+  /// The bytes a load or store moves (1, 2, 4; 0 for other instructions). Set by the decoder.
+  uint8_t access_size = 0;
   /// Bytes from this slot to the next instruction's in the core's decode cache (one 64-byte slot per
   /// halfword: 32 * len), set by the core.
   uint8_t slot_step = 0;

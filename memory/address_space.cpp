@@ -197,12 +197,12 @@ void AddressSpace::remember(uint32_t addr, unsigned size) {
 // after which an access to the same RAM window takes the inline path.
 uint32_t AddressSpace::slow_load(uint32_t addr, unsigned size) {
   remember(addr, size);
-  stall_ |= kSlowAccess;
+  stall_ |= kSlowAccess | (crosses_word(addr, size) ? kCrossesWord : 0);
   return access(addr, 0, size, false, true);
 }
 void AddressSpace::slow_store(uint32_t addr, uint32_t value, unsigned size) {
   remember(addr, size);
-  stall_ |= kSlowAccess;
+  stall_ |= kSlowAccess | (crosses_word(addr, size) ? kCrossesWord : 0);
   access(addr, value, size, true, true);
 }
 void AddressSpace::note_code_store(uint32_t ram_offset, unsigned size) {

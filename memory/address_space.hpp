@@ -93,11 +93,12 @@ class AddressSpace {
   static constexpr bool crosses_word(uint32_t addr, unsigned size) { return (addr & 3) + size > 4; }
 
   /// Cycles beyond one that accesses since the last take_stall_cycles() cost.
-  uint32_t take_stall_cycles() { return take_access_record() & ~kSlowAccess; }
-  /// The same cycles, with kSlowAccess set if an access since took the slow path: only those can be
-  /// misaligned (the inline path serves aligned accesses alone), so a core tests one word when its
-  /// access cost nothing extra.
+  uint32_t take_stall_cycles() { return take_access_record() & ~(kSlowAccess | kCrossesWord); }
+  /// The same cycles, with kSlowAccess set if an access since took the slow path, and kCrossesWord
+  /// too if that access crossed a word boundary: only those can be misaligned (the inline path
+  /// serves aligned accesses alone), so a core tests one word when its access cost nothing extra.
   static constexpr uint32_t kSlowAccess = 0x80000000u;
+  static constexpr uint32_t kCrossesWord = 0x40000000u;
   uint32_t take_access_record() {
     uint32_t s = stall_;
     stall_ = 0;

@@ -196,11 +196,10 @@ bool Core::at_break(uint32_t pc) {
 // The uncommon part of record_cost: an access that took the memory's slow path (a misaligned one,
 // and its memory latency if any).
 uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
-  const isa::Hart& h = hart_;
-  const uint32_t mem = record & ~memory::AddressSpace::kSlowAccess;
+  using memory::AddressSpace;
+  const uint32_t mem = record & ~(AddressSpace::kSlowAccess | AddressSpace::kCrossesWord);
   if (mem != 0) count_external(is_load, mem);
-  if ((record & memory::AddressSpace::kSlowAccess) == 0 || !memory::AddressSpace::crosses_word(h.mem_addr, h.mem_size))
-    return mem;
+  if ((record & AddressSpace::kCrossesWord) == 0) return mem;
   stats_.misaligned += timing_.misaligned_penalty;
   return mem + timing_.misaligned_penalty;
 }
@@ -399,10 +398,20 @@ template <bool kTrace>
   return execute<kTrace>(d, pc, issue_cost(d, pc));
 }
 
+// For the observer of retired instructions: d's data access, its address from the registers before
+// d runs (a post-increment moves its base) and its size (Hart::mem_addr, mem_size).
+[[gnu::always_inline]] inline void Core::note_access(const isa::DecodedInsn& d) {
+  if (d.access_size != 0) {
+    hart_.mem_addr = isa::effective_address(hart_, d);
+    hart_.mem_size = d.access_size;
+  }
+}
+
 // One instruction after issue_cost: its semantics and the rest of its cost, then its retirement.
 template <bool kTrace>
 [[gnu::always_inline]] inline uint32_t Core::execute(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost) {
   isa::Hart& h = hart_;
+  if constexpr (kTrace) note_access(d);
   // A simple instruction's semantics do not read or write npc (only control flow does): it is
   // kept in a register and stored only where something reads it (hardware loops, observers).
   uint32_t next = pc + d.len;
@@ -1097,6 +1106,7 @@ void Core::loop_functional() {
   while (h.cycle < until_) {
     const isa::DecodedInsn& d = fetch_fast(pc);
     h.npc = pc + d.len;
+    if constexpr (kTrace) note_access(d);
     d.exec(h, d);
     h.x[0] = 0;
     if (blocked_) [[unlikely]] {

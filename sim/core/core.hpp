@@ -248,6 +248,7 @@ class Core {
   uint32_t issue_cost(const isa::DecodedInsn& d, uint32_t pc);
   template <bool kTrace>
   uint32_t execute(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost);
+  void note_access(const isa::DecodedInsn& d);
   bool load_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
   bool store_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
   template <bool kTrace>

@@ -139,6 +139,36 @@ DecodedInsn decode(uint32_t w) {
 }
 constexpr uint32_t bit(unsigned r) { return 1u << r; }
 
+// Every load and store knows the bytes it moves from its decoded form (the trace and the watchpoints
+// read it): the size its mnemonic names (b, h, w; p.elw a word), for every row of every table and for
+// the compressed forms.
+TEST(DecoderOperands, EveryLoadAndStoreHasTheSizeItsMnemonicNames) {
+  auto named_size = [](std::string m) -> unsigned {
+    for (const char* prefix : {"p.", "c."})
+      if (m.rfind(prefix, 0) == 0) m = m.substr(2);
+    if (m == "elw") return 4;
+    switch (m.size() >= 2 ? m[1] : '?') {
+      case 'b': return 1;
+      case 'h': return 2;
+      case 'w': return 4;
+      default: return 0;
+    }
+  };
+  int checked = 0;
+  for (const InsnTable& t : Decoder::gap8().tables()) {
+    for (const InsnDef& r : t.rows) {
+      if ((r.tags & (tag::kLoad | tag::kStore)) == 0) continue;
+      const DecodedInsn d = decode(r.match);
+      EXPECT_EQ(d.access_size, named_size(r.mnemonic)) << r.mnemonic << " 0x" << std::hex << r.match;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 40);  // 8 RV32I, 32 Xpulpv2, p.elw
+  for (uint32_t c : {0x4000u, 0xC000u, 0x4082u, 0xC002u})  // c.lw, c.sw, c.lwsp, c.swsp
+    EXPECT_EQ(decode(c).access_size, 4u) << std::hex << c;
+  EXPECT_EQ(decode(0x00000013).access_size, 0u);  // addi: no access
+}
+
 TEST(DecoderOperands, RegisterMasks) {
   DecodedInsn d = decode(rv::sw(5, 2, 8));
   EXPECT_EQ(d.reads, bit(5) | bit(2));
