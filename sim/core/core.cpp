@@ -28,11 +28,11 @@ Core::Core(std::string name, uint32_t hartid, memory::AddressSpace& view,
 
 Core::~Core() = default;
 
-// A refunded store (refund_store()): its device latency is dropped, and the issue cycle and the
-// instruction counts that step_inline adds after this are taken back now, so that they net zero.
+// A refunded store (refund_store()), whose access record access_done has taken and dropped (its
+// device latency): the issue cycle and the instruction counts that step_inline adds after this are
+// taken back now, so that they net zero.
 void Core::take_refund(const isa::DecodedInsn& d) {
   refund_ = false;
-  view_.take_stall_cycles();
   --hart_.cycle;
   --hart_.instret;
   stats_.compressed -= d.len == 2;
@@ -242,7 +242,7 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
   switch (static_cast<TimingClass>(d.timing_class)) {
     case TimingClass::kLoad:
     case TimingClass::kStore:
-      break;  // (never here: execute's own paths, load_done and store_done)
+      break;  // (never here: execute's own paths, access_done)
     case TimingClass::kBranch:
       extra += branch_cost();
       break;
@@ -424,13 +424,13 @@ template <bool kTrace>
     h.npc = next;
     d.exec(h, d);
     h.x[0] = 0;
-    if (!load_done(d, pc, cost)) [[unlikely]]
+    if (!access_done<true>(d, pc, cost)) [[unlikely]]
       return cost;
   } else if (d.timing_class == static_cast<uint8_t>(TimingClass::kStore)) {
     h.npc = next;  // (nor does a store)
     d.exec(h, d);
     h.x[0] = 0;
-    if (!store_done(d, pc, cost)) [[unlikely]]
+    if (!access_done<false>(d, pc, cost)) [[unlikely]]
       return cost;
   } else {
     h.npc = next;
@@ -456,38 +456,27 @@ template <bool kTrace>
   return cost;
 }
 
-// After a load's semantics: its access record (a device that blocked, memory latency, a misaligned
-// access) and its count. False when the load was undone (undo_blocked then set `cost`).
-[[gnu::always_inline]] inline bool Core::load_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost) {
-  // The blocked test behind the record's: a device blocks (block(), retry()) only during the
-  // memory's slow path, which marks the record. (No refund: loads.)
+// After a load's or store's semantics: its access record (a device that blocked, a store the
+// region markers refund, memory latency, a misaligned access) and its count. The blocked and the
+// refund tests sit behind the record's: a device blocks (block(), retry()) or refunds only during
+// the memory's slow path, which marks the record. False when the access was undone (undo_blocked
+// then set `cost`).
+template <bool kLoad>
+[[gnu::always_inline]] inline bool Core::access_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost) {
   if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]] {
     if (blocked_) [[unlikely]] {
       cost = undo_blocked(pc, cost);
       return false;
     }
-    cost += record_cost(true, record);
-  }
-  count_access(d, true);
-  return true;
-}
-
-// After a store's semantics, as load_done after a load's: a device that blocked, a refund (both
-// only during the memory's slow path, which marks the record), memory latency, a misaligned
-// access, and its count. False when the store was undone (undo_blocked then set `cost`).
-[[gnu::always_inline]] inline bool Core::store_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost) {
-  if (const uint32_t record = view_.take_access_record(); record != 0) [[unlikely]] {
-    if (blocked_) [[unlikely]] {
-      cost = undo_blocked(pc, cost);
-      return false;
+    if constexpr (!kLoad) {
+      if (refund_) [[unlikely]] {
+        take_refund(d);
+        return true;
+      }
     }
-    if (refund_) [[unlikely]] {
-      take_refund(d);
-      return true;
-    }
-    cost += record_cost(false, record);
+    cost += record_cost(kLoad, record);
   }
-  count_access(d, false);
+  count_access(d, kLoad);
   return true;
 }
 
@@ -518,8 +507,8 @@ template <bool kTrace>
 uint32_t Core::finish_access(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost) {
   hart_.npc = pc + d.len;
   if (d.timing_class == static_cast<uint8_t>(TimingClass::kLoad)) {
-    if (!load_done(d, pc, cost)) return cost;
-  } else if (!store_done(d, pc, cost)) {
+    if (!access_done<true>(d, pc, cost)) return cost;
+  } else if (!access_done<false>(d, pc, cost)) {
     return cost;
   }
   retire<false>(d, pc, hart_.npc, cost);

@@ -249,8 +249,8 @@ class Core {
   template <bool kTrace>
   uint32_t execute(const isa::DecodedInsn& d, uint32_t pc, uint32_t cost);
   void note_access(const isa::DecodedInsn& d);
-  bool load_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
-  bool store_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
+  template <bool kLoad>
+  bool access_done(const isa::DecodedInsn& d, uint32_t pc, uint32_t& cost);
   template <bool kTrace>
   void retire(const isa::DecodedInsn& d, uint32_t pc, uint32_t next, uint32_t cost);
   // Superblocks (sim/core/superblock.hpp).
