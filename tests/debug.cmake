@@ -9,10 +9,18 @@ set(DBG_ELF ${GAP8SIM_WORKLOADS_DIR}/debug/dbg_cluster.elf)
 set(GAP8_TEST_DIR debug)
 include(${CMAKE_SOURCE_DIR}/workloads/debug/debug_tests.cmake)
 
+# Each wait of a session (gap8sim's port, GDB's end, gap8sim's end, the run without GDB) gets
+# GDB_WAIT seconds; under the sanitizers gap8sim runs 10-20 times slower.
+if(GAP8SIM_SANITIZE)
+  set(GDB_WAIT 600)
+else()
+  set(GDB_WAIT 60)
+endif()
+math(EXPR GDB_TEST_TIMEOUT "${GDB_WAIT} * 2")
 function(gap8sim_debug_test name)
   add_test(NAME debug.${name}
-    COMMAND ${Python3_EXECUTABLE} ${GDB_SESSION} --sim $<TARGET_FILE:gap8sim> ${ARGN})
-  set_tests_properties(debug.${name} PROPERTIES TIMEOUT 120)
+    COMMAND ${Python3_EXECUTABLE} ${GDB_SESSION} --sim $<TARGET_FILE:gap8sim> --timeout ${GDB_WAIT} ${ARGN})
+  set_tests_properties(debug.${name} PROPERTIES TIMEOUT ${GDB_TEST_TIMEOUT})
 endfunction()
 
 if(GDB_MULTIARCH)

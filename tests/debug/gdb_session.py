@@ -16,6 +16,7 @@ Options:
   --same-cycles       also run the program without the debugger, both with --summary, and require
                       the same simulated time, cycles and per-core counts
   --sim-arg ARG       an extra gap8sim option (repeatable)
+  --timeout S         the time limit of each step (default 60 s)
 Every step has a time limit; gap8sim is killed if it outlives the test.
 """
 import argparse
@@ -30,7 +31,7 @@ import sys
 import tempfile
 import time
 
-TIMEOUT = 60
+TIMEOUT = 60  # seconds for each wait (--timeout)
 
 
 def fail(msg):
@@ -233,6 +234,7 @@ def run_lose_connection(port):
 
 
 def main():
+    global TIMEOUT
     ap = argparse.ArgumentParser()
     ap.add_argument("--sim", required=True)
     ap.add_argument("--elf", required=True)
@@ -247,7 +249,10 @@ def main():
     ap.add_argument("--kill-gdb-after", type=float, default=0)
     ap.add_argument("--same-cycles", action="store_true")
     ap.add_argument("--sim-arg", action="append", default=[])
+    ap.add_argument("--timeout", type=float, default=TIMEOUT,
+                    help="seconds for each wait: gap8sim's port, GDB's end, gap8sim's end")
     args = ap.parse_args()
+    TIMEOUT = args.timeout
 
     if args.port_in_use:
         busy = socket.socket()
