@@ -235,14 +235,11 @@ uint32_t Core::slow_access_cost(bool is_load, uint32_t record) {
 
 // Cost of everything but the issue cycle and the load-use stall, for instructions that are not
 // kSimple, loads or stores. Runs after the semantics, so it sees the branch outcome and npc.
-uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor) {
+uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t divisor) {
   const TimingParams& t = timing_;
   isa::Hart& h = hart_;
   uint32_t extra = 0;
   switch (static_cast<TimingClass>(d.timing_class)) {
-    case TimingClass::kLoad:
-    case TimingClass::kStore:
-      break;  // (never here: execute's own paths, access_done)
     case TimingClass::kBranch:
       extra += branch_cost();
       break;
@@ -301,10 +298,11 @@ uint32_t Core::dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t div
       extra += access_record_cost(true);
       break;
     case TimingClass::kSimple:
+    case TimingClass::kLoad:   // (loads and stores: execute's own paths, access_done)
+    case TimingClass::kStore:
     case TimingClass::kIllegal:
       break;
   }
-  (void)pc;
   return extra;
 }
 
@@ -448,7 +446,7 @@ template <bool kTrace>
     if (d.timing_class == static_cast<uint8_t>(TimingClass::kBranch)) {  // inline: the common case
       cost += branch_cost();
     } else {
-      cost += dynamic_cost(d, pc, divisor);
+      cost += dynamic_cost(d, divisor);
     }
     next = h.npc;
   }

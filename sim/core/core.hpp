@@ -224,7 +224,8 @@ class Core {
   /// sim/profile/region_device.hpp): the store is free. It adds no cycle to the core's clock and
   /// no count to its statistics (not even an instruction), as if it were not in the program; stalls
   /// that instructions around it cause (an icache refill of its line, a load-use on its operands)
-  /// stay. Taken in dynamic_cost, where every store goes, so the fast path carries no test.
+  /// stay. Taken in access_done behind the access record's test (a device refunds only during the
+  /// memory's slow path, which marks the record), so the fast path carries no test of its own.
   void refund_store() { refund_ = true; }
   /// Adds stall cycles decided outside the core (a lost TCDM arbitration).
   void stall(uint64_t cycles, uint64_t CoreStats::*bucket) {
@@ -278,7 +279,7 @@ class Core {
   bool guarded(F&& body);
   const isa::DecodedInsn& fetch_fast(uint32_t pc);
   const isa::DecodedInsn& fetch_slow(uint32_t pc);
-  uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t pc, uint32_t divisor);
+  uint32_t dynamic_cost(const isa::DecodedInsn& d, uint32_t divisor);
   void hwloop_step(uint32_t pc);
   uint32_t hwloop_next(uint32_t pc, uint32_t fallthrough, uint32_t next);
   bool icache_hit_again(uint32_t line, uint64_t now);
